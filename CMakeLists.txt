@@ -1,0 +1,89 @@
+# Intrinsic_parameterization: distortion-minimizing parameterization over
+# intrinsic triangulations (header-only, CGAL style).
+cmake_minimum_required(VERSION 3.16)
+project(Intrinsic_parameterization VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+option(IP_BUILD_TESTS "Build the test suite" ON)
+option(IP_BUILD_EXAMPLES "Build the examples" ON)
+option(IP_BUILD_TOOLS "Build the command-line tool" ON)
+option(IP_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(IP_WITH_CHOLMOD "Use SuiteSparse CHOLMOD when it is found" ON)
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph program_options unit_test_framework)
+
+# CHOLMOD is optional: a solver-traits alternative to Eigen's SimplicialLDLT.
+set(IP_HAVE_CHOLMOD OFF)
+if(IP_WITH_CHOLMOD)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(CHOLMOD_LIBRARY cholmod)
+  find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig)
+  if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY AND SUITESPARSECONFIG_LIBRARY)
+    set(IP_HAVE_CHOLMOD ON)
+    message(STATUS "CHOLMOD found: ${CHOLMOD_LIBRARY}")
+  else()
+    message(STATUS "CHOLMOD not found: only Eigen's SimplicialLDLT is available")
+  endif()
+endif()
+
+# The header-only package target.
+add_library(Intrinsic_parameterization INTERFACE)
+add_library(CGAL::Intrinsic_parameterization ALIAS Intrinsic_parameterization)
+target_include_directories(Intrinsic_parameterization INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(Intrinsic_parameterization INTERFACE cxx_std_17)
+target_link_libraries(Intrinsic_parameterization INTERFACE CGAL::CGAL Eigen3::Eigen)
+target_compile_definitions(Intrinsic_parameterization INTERFACE CGAL_EIGEN3_ENABLED)
+
+# Internal helper target for this project's own programs: warnings + optional CHOLMOD.
+add_library(ip_internal_flags INTERFACE)
+target_compile_options(ip_internal_flags INTERFACE -Wall -Wextra)
+target_link_libraries(ip_internal_flags INTERFACE Intrinsic_parameterization)
+if(IP_HAVE_CHOLMOD)
+  target_include_directories(ip_internal_flags INTERFACE ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(ip_internal_flags INTERFACE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+  target_compile_definitions(ip_internal_flags INTERFACE CGAL_IP_HAVE_CHOLMOD)
+endif()
+
+find_package(PNG)
+
+if(IP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test/Intrinsic_parameterization)
+endif()
+if(IP_BUILD_EXAMPLES)
+  add_subdirectory(examples/Intrinsic_parameterization)
+endif()
+if(IP_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(IP_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()
+
+# Install the headers and an exported CMake package so that other projects can
+#   find_package(Intrinsic_parameterization) and link CGAL::Intrinsic_parameterization.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/CGAL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS Intrinsic_parameterization EXPORT Intrinsic_parameterizationTargets)
+install(EXPORT Intrinsic_parameterizationTargets NAMESPACE CGAL::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Intrinsic_parameterization)
+configure_package_config_file(cmake/Intrinsic_parameterizationConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/Intrinsic_parameterizationConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Intrinsic_parameterization)
+write_basic_package_version_file(
+  ${CMAKE_CURRENT_BINARY_DIR}/Intrinsic_parameterizationConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Intrinsic_parameterizationConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/Intrinsic_parameterizationConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Intrinsic_parameterization)

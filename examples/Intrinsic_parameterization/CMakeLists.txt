@@ -1,0 +1,8 @@
+# Small documented programs (referenced from the user manual).
+file(GLOB IP_EXAMPLES ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${IP_EXAMPLES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE ip_internal_flags)
+  target_compile_definitions(${name} PRIVATE IP_EXAMPLE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+endforeach()

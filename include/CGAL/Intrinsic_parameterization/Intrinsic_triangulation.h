@@ -1,0 +1,396 @@
+// Copyright (c) 2026 Intrinsic_parameterization contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The intrinsic triangulation: a mutable connectivity copy of the input mesh
+// (vertex i <-> i-th input vertex) stored as a CGAL::Surface_mesh with one
+// length per edge. Edges are changed only by flips; the geometry of every
+// triangle is known from its three lengths alone. Decisions (triangle
+// validity, convexity, Delaunay) use the exact predicates of predicates.h;
+// the new length of a flipped edge is a construction from the diamond layout.
+// Dependent data (normal coordinates, energy caches) follow flips through
+// Flip_observer callbacks.
+
+#ifndef CGAL_INTRINSIC_PARAMETERIZATION_INTRINSIC_TRIANGULATION_H
+#define CGAL_INTRINSIC_PARAMETERIZATION_INTRINSIC_TRIANGULATION_H
+
+#include <CGAL/Intrinsic_parameterization/internal/triangle_geometry.h>
+#include <CGAL/Intrinsic_parameterization/predicates.h>
+
+#include <CGAL/Cartesian_converter.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/squared_distance_3.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_parameterization {
+
+/// Why a flip is refused (or `OK`). The message table below matches it.
+enum class Flip_status {
+  OK = 0,
+  BOUNDARY_EDGE,        ///< the edge has a border face on one side
+  NOT_CONVEX,           ///< the intrinsic diamond is not strictly convex (decided exactly)
+  SAME_OPPOSITE_VERTEX, ///< both opposite vertices are the same vertex (k == l)
+  EDGE_EXISTS,          ///< the new edge kl is already an edge: the graph would not stay simple
+  DEGREE_TOO_LOW        ///< an endpoint would drop below degree 3 (interior) or 2 (boundary)
+};
+
+/// A message for each `Flip_status`, in enum order.
+inline const char* flip_status_message(Flip_status s) {
+  static const char* const msg[] = {
+      "flip is admissible", "edge is on the boundary",
+      "intrinsic diamond is not strictly convex",
+      "both opposite vertices are the same vertex",
+      "the flipped edge already exists (triangulation would not stay simple)",
+      "an endpoint would drop below its minimal degree"};
+  return msg[static_cast<int>(s)];
+}
+
+inline std::ostream& operator<<(std::ostream& os, Flip_status s) {
+  return os << flip_status_message(s);
+}
+
+/// \ingroup PkgIntrinsicParameterizationRef
+/// An intrinsic triangulation of a triangle mesh with disk (or any manifold)
+/// topology: the connectivity is a `CGAL::Surface_mesh` (a model of
+/// `MutableFaceGraph`, usable through `boost::graph_traits`) whose vertex
+/// points are the input positions, and each edge carries its intrinsic length.
+/// Only `flip()` changes the connectivity; halfedge, edge, vertex and face
+/// descriptors stay valid across flips (an edge keeps its descriptor, its two
+/// halfedges are re-targeted).
+///
+/// Halfedge convention of a diamond: for an interior edge with halfedge
+/// `h = i->j`, `face(h) = (i, j, k)` and `face(opposite(h)) = (j, i, l)`.
+/// After `flip(edge(h))`, `h` is `k->l` in face `(k, l, j)` and `opposite(h)`
+/// is `l->k` in face `(l, k, i)`.
+///
+/// \tparam GeomTraits a CGAL kernel for the stored points, `CGAL::Epick` by default.
+template <class GeomTraits = CGAL::Exact_predicates_inexact_constructions_kernel>
+class Intrinsic_triangulation {
+public:
+  typedef GeomTraits Geom_traits;
+  typedef typename GeomTraits::Point_3 Point_3;
+  typedef CGAL::Surface_mesh<Point_3> Triangle_mesh;
+  typedef boost::graph_traits<Triangle_mesh> Graph_traits;
+  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  typedef typename Graph_traits::halfedge_descriptor halfedge_descriptor;
+  typedef typename Graph_traits::edge_descriptor edge_descriptor;
+  typedef typename Graph_traits::face_descriptor face_descriptor;
+  typedef typename Triangle_mesh::template Property_map<edge_descriptor, double> Edge_length_map;
+
+  /// Receives every flip: `before_flip` sees the old diamond, `after_flip`
+  /// the new one; `h` is the same halfedge descriptor in both calls.
+  struct Flip_observer {
+    virtual ~Flip_observer() = default;
+    virtual void before_flip(const Intrinsic_triangulation&, halfedge_descriptor) {}
+    virtual void after_flip(const Intrinsic_triangulation&, halfedge_descriptor) {}
+  };
+
+  /// The five lengths and four vertices of the diamond around an interior edge.
+  struct Diamond {
+    halfedge_descriptor h; ///< i -> j
+    vertex_descriptor i, j, k, l;
+    double l_ij, l_jk, l_ki, l_il, l_lj;
+  };
+
+  /// Builds the intrinsic triangulation of the triangle mesh `tm`, with the
+  /// lengths measured from the points of `vpm`. Vertex `i` of the result is
+  /// the `i`-th vertex of `vertices(tm)`. If `tm` is not a valid triangle
+  /// mesh, `is_valid()` is false and `error()` says why (validate the input
+  /// with `validate_disk_triangle_mesh()` first to get a precise message).
+  template <class TriangleMesh, class VertexPointMap>
+  Intrinsic_triangulation(const TriangleMesh& tm, VertexPointMap vpm) {
+    build(tm, vpm);
+  }
+
+  /// Same, with the internal vertex point map of `tm`.
+  template <class TriangleMesh>
+  explicit Intrinsic_triangulation(const TriangleMesh& tm) {
+    build(tm, get(CGAL::vertex_point, tm));
+  }
+
+  Intrinsic_triangulation(const Intrinsic_triangulation& other) { *this = other; }
+  Intrinsic_triangulation& operator=(const Intrinsic_triangulation& other) {
+    if (this == &other) return *this;
+    m_mesh = other.m_mesh; // copies all properties
+    m_length = m_mesh.template property_map<edge_descriptor, double>("e:ip_length").first;
+    m_on_border = other.m_on_border;
+    m_degree = other.m_degree;
+    m_error = other.m_error;
+    m_observers.clear(); // observers belong to one object
+    return *this;
+  }
+
+  bool is_valid() const { return m_error.empty(); }
+  const std::string& error() const { return m_error; }
+
+  /// The connectivity (vertex points are the input positions).
+  const Triangle_mesh& mesh() const { return m_mesh; }
+  std::size_t number_of_vertices() const { return m_mesh.number_of_vertices(); }
+  std::size_t number_of_edges() const { return m_mesh.number_of_edges(); }
+  std::size_t number_of_faces() const { return m_mesh.number_of_faces(); }
+
+  /// Intrinsic edge lengths as a property map (read-only use intended).
+  Edge_length_map edge_length_map() const { return m_length; }
+  double length(edge_descriptor e) const { return m_length[e]; }
+  double length(halfedge_descriptor h) const { return m_length[m_mesh.edge(h)]; }
+
+  bool is_border(edge_descriptor e) const { return m_mesh.is_border(e); }
+  bool is_border(vertex_descriptor v) const { return m_on_border[v.idx()]; }
+  std::size_t degree(vertex_descriptor v) const { return m_degree[v.idx()]; }
+
+  /// Lengths (|h|, |next(h)|, |next(next(h))|) of the face of `h`.
+  std::array<double, 3> face_lengths(halfedge_descriptor h) const {
+    const halfedge_descriptor n = m_mesh.next(h);
+    return {length(h), length(n), length(m_mesh.next(n))};
+  }
+
+  /// Planar layout of `face(h)` with `source(h)` at the origin and `target(h)`
+  /// on the positive x axis (see internal::layout_triangle()).
+  internal::Triangle_layout layout(halfedge_descriptor h) const {
+    const std::array<double, 3> L = face_lengths(h);
+    return internal::layout_triangle(L[0], L[1], L[2]);
+  }
+
+  /// Intrinsic area of a face (Kahan's Heron formula).
+  double area(face_descriptor f) const {
+    const std::array<double, 3> L = face_lengths(m_mesh.halfedge(f));
+    return internal::triangle_area(L[0], L[1], L[2]);
+  }
+  double total_area() const {
+    double a = 0;
+    for (face_descriptor f : m_mesh.faces()) a += area(f);
+    return a;
+  }
+
+  /// Angle of `face(h)` at the corner opposite `h` (0 for a border halfedge).
+  double opposite_angle(halfedge_descriptor h) const {
+    if (m_mesh.is_border(h)) return 0.0;
+    const std::array<double, 3> L = face_lengths(h);
+    return internal::angle_opposite(L[0], L[1], L[2]);
+  }
+  /// Cotangent of the angle opposite `h` in `face(h)` (0 for a border halfedge).
+  double cotan(halfedge_descriptor h) const {
+    if (m_mesh.is_border(h)) return 0.0;
+    const std::array<double, 3> L = face_lengths(h);
+    return internal::cotan_opposite(L[0], L[1], L[2]);
+  }
+  /// The cotan-Laplace weight ½(cot α + cot β) of an edge.
+  double cotan_weight(edge_descriptor e) const {
+    const halfedge_descriptor h = m_mesh.halfedge(e);
+    return 0.5 * (cotan(h) + cotan(m_mesh.opposite(h)));
+  }
+
+  /// Whether every face satisfies the strict triangle inequality (exactly).
+  bool has_valid_triangles(face_descriptor* bad = nullptr) const {
+    for (face_descriptor f : m_mesh.faces()) {
+      const std::array<double, 3> L = face_lengths(m_mesh.halfedge(f));
+      if (!is_valid_triangle(L[0], L[1], L[2])) {
+        if (bad) *bad = f;
+        return false;
+      }
+    }
+    return true;
+  }
+
+  /// The diamond of an interior edge (precondition: `!is_border(e)`).
+  Diamond diamond(edge_descriptor e) const {
+    CGAL_precondition(!m_mesh.is_border(e));
+    Diamond d;
+    d.h = m_mesh.halfedge(e);
+    const halfedge_descriptor n = m_mesh.next(d.h), nn = m_mesh.next(n);
+    const halfedge_descriptor o = m_mesh.opposite(d.h), on = m_mesh.next(o),
+                              onn = m_mesh.next(on);
+    d.i = m_mesh.source(d.h);
+    d.j = m_mesh.target(d.h);
+    d.k = m_mesh.target(n);
+    d.l = m_mesh.target(on);
+    d.l_ij = length(d.h);
+    d.l_jk = length(n);
+    d.l_ki = length(nn);
+    d.l_il = length(on);
+    d.l_lj = length(onn);
+    return d;
+  }
+
+  /// Exact local Delaunay test (cot α + cot β ≥ 0); border edges are Delaunay.
+  bool is_locally_delaunay(edge_descriptor e) const {
+    if (m_mesh.is_border(e)) return true;
+    const Diamond d = diamond(e);
+    return CGAL::Intrinsic_parameterization::is_locally_delaunay(d.l_ij, d.l_jk, d.l_ki, d.l_il,
+                                                                 d.l_lj);
+  }
+
+  /// Whether `e` may be flipped so that the triangulation stays a simple,
+  /// planar triangulation of the same disk: interior edge, exact strict
+  /// intrinsic convexity, `k != l`, `kl` not already an edge, interior
+  /// endpoints keep degree ≥ 3 and boundary endpoints ≥ 2. Nothing changes.
+  Flip_status check_flip(edge_descriptor e) const {
+    if (m_mesh.is_border(e)) return Flip_status::BOUNDARY_EDGE;
+    return check_flip(diamond(e));
+  }
+  Flip_status check_flip(const Diamond& d) const {
+    if (d.k == d.l) return Flip_status::SAME_OPPOSITE_VERTEX;
+    if (!is_strictly_convex_diamond(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj))
+      return Flip_status::NOT_CONVEX;
+    if (degree(d.i) <= (is_border(d.i) ? 2u : 3u) || degree(d.j) <= (is_border(d.j) ? 2u : 3u))
+      return Flip_status::DEGREE_TOO_LOW;
+    if (are_adjacent(d.k, d.l)) return Flip_status::EDGE_EXISTS;
+    return Flip_status::OK;
+  }
+
+  /// Whether `u` and `v` are joined by an edge (walks around `u`).
+  bool are_adjacent(vertex_descriptor u, vertex_descriptor v) const {
+    const halfedge_descriptor start = m_mesh.halfedge(u); // ends at u
+    halfedge_descriptor h = start;
+    do {
+      if (m_mesh.source(h) == v) return true;
+      h = m_mesh.opposite(m_mesh.next(h));
+    } while (h != start);
+    return false;
+  }
+
+  /// Length the edge would have after a flip (precondition: strictly convex diamond).
+  static double flipped_length(const Diamond& d) {
+    return internal::flipped_diagonal_length(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj);
+  }
+  double flipped_length(edge_descriptor e) const { return flipped_length(diamond(e)); }
+
+  /// The diamond the edge of `d` would have after a flip giving it
+  /// `new_length`: edge k->l, with (i, j, k, l) of the result being
+  /// (k, l, j, i). Nothing changes in the triangulation.
+  static Diamond flipped_diamond(const Diamond& d, double new_length) {
+    Diamond f;
+    f.h = d.h;
+    f.i = d.k;
+    f.j = d.l;
+    f.k = d.j;
+    f.l = d.i;
+    f.l_ij = new_length;
+    f.l_jk = d.l_lj;
+    f.l_ki = d.l_jk;
+    f.l_il = d.l_ki;
+    f.l_lj = d.l_il;
+    return f;
+  }
+
+  /// Flips `e` (precondition: `check_flip(e) == Flip_status::OK`) and returns
+  /// its halfedge, now `k->l`. Observers are notified before and after.
+  halfedge_descriptor flip(edge_descriptor e) {
+    const Diamond d = diamond(e);
+    return flip(d, flipped_length(d));
+  }
+  /// Flips the edge of the diamond `d` (taken from the current triangulation)
+  /// and gives it the length `new_length` computed by the caller.
+  halfedge_descriptor flip(const Diamond& d, double new_length) {
+    CGAL_precondition(check_flip(d) == Flip_status::OK);
+    for (Flip_observer* o : m_observers) o->before_flip(*this, d.h);
+    CGAL::Euler::flip_edge(d.h, m_mesh);
+    m_length[m_mesh.edge(d.h)] = new_length;
+    --m_degree[d.i.idx()];
+    --m_degree[d.j.idx()];
+    ++m_degree[d.k.idx()];
+    ++m_degree[d.l.idx()];
+    for (Flip_observer* o : m_observers) o->after_flip(*this, d.h);
+    return d.h;
+  }
+
+  /// Flips `e` when `check_flip(e)` allows it; returns the status.
+  Flip_status flip_if_possible(edge_descriptor e) {
+    if (m_mesh.is_border(e)) return Flip_status::BOUNDARY_EDGE;
+    const Diamond d = diamond(e);
+    const Flip_status s = check_flip(d);
+    if (s == Flip_status::OK) flip(d, flipped_length(d));
+    return s;
+  }
+
+  void add_observer(Flip_observer* o) { m_observers.push_back(o); }
+  void remove_observer(Flip_observer* o) {
+    m_observers.erase(std::remove(m_observers.begin(), m_observers.end(), o), m_observers.end());
+  }
+
+  /// Vertex with index `i` (vertex i <-> i-th input vertex).
+  vertex_descriptor vertex(std::size_t i) const { return vertex_descriptor(i); }
+
+private:
+  template <class TriangleMesh, class VertexPointMap>
+  void build(const TriangleMesh& tm, VertexPointMap vpm) {
+    typedef typename boost::property_traits<VertexPointMap>::value_type In_point;
+    typedef typename CGAL::Kernel_traits<In_point>::Kernel In_kernel;
+    typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor in_vertex;
+    typedef typename boost::graph_traits<TriangleMesh>::face_descriptor in_face;
+    CGAL::Cartesian_converter<In_kernel, GeomTraits> to_here;
+
+    m_length = m_mesh.template add_property_map<edge_descriptor, double>("e:ip_length", 0.0).first;
+    std::vector<in_vertex> in_vertices;
+    std::size_t nv = 0;
+    for (in_vertex v : vertices(tm)) {
+      (void)v;
+      ++nv;
+    }
+    in_vertices.reserve(nv);
+    m_mesh.reserve(nv, 3 * num_faces(tm) / 2 + nv, num_faces(tm));
+    // index map built by hand: TriangleMesh may lack an internal vertex index
+    std::map<in_vertex, vertex_descriptor> index;
+    for (in_vertex v : vertices(tm)) {
+      const vertex_descriptor w = m_mesh.add_vertex(to_here(get(vpm, v)));
+      index.emplace(v, w);
+      in_vertices.push_back(v);
+    }
+    std::vector<vertex_descriptor> corners;
+    std::size_t face_count = 0;
+    for (in_face f : faces(tm)) {
+      corners.clear();
+      for (in_vertex v : CGAL::vertices_around_face(halfedge(f, tm), tm))
+        corners.push_back(index[v]);
+      if (corners.size() != 3) {
+        m_error = "face " + std::to_string(face_count) + " is not a triangle";
+        return;
+      }
+      if (m_mesh.add_face(corners) == Triangle_mesh::null_face()) {
+        m_error = "face " + std::to_string(face_count) +
+                  " could not be added (non-manifold or inconsistently oriented input)";
+        return;
+      }
+      ++face_count;
+    }
+    for (edge_descriptor e : m_mesh.edges()) {
+      const halfedge_descriptor h = m_mesh.halfedge(e);
+      const vertex_descriptor a = m_mesh.source(h), b = m_mesh.target(h);
+      const double d2 = CGAL::to_double(
+          CGAL::squared_distance(get(vpm, in_vertices[a.idx()]), get(vpm, in_vertices[b.idx()])));
+      m_length[e] = std::sqrt(d2);
+    }
+    m_on_border.assign(nv, false);
+    m_degree.assign(nv, 0);
+    for (vertex_descriptor v : m_mesh.vertices()) {
+      m_on_border[v.idx()] = CGAL::is_border(v, m_mesh) != boost::none;
+      m_degree[v.idx()] = m_mesh.degree(v);
+    }
+  }
+
+  Triangle_mesh m_mesh;
+  Edge_length_map m_length;
+  std::vector<bool> m_on_border;
+  std::vector<std::size_t> m_degree;
+  std::string m_error;
+  std::vector<Flip_observer*> m_observers;
+};
+
+} // namespace Intrinsic_parameterization
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_PARAMETERIZATION_INTRINSIC_TRIANGULATION_H

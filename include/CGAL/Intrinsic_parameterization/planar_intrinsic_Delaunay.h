@@ -1,0 +1,126 @@
+// Copyright (c) 2026 Intrinsic_parameterization contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The planar intrinsic Delaunay triangulation (paper Sec. 6): Lawson flipping
+// of non-Delaunay edges, restricted to flips that keep the triangulation a
+// simple planar triangulation of the disk (no self-loop, no duplicate edge,
+// interior degrees ≥ 3). Because of the restriction the result need not be
+// the intrinsic Delaunay triangulation; edges that stay non-Delaunay are
+// reported as blocked.
+
+#ifndef CGAL_INTRINSIC_PARAMETERIZATION_PLANAR_INTRINSIC_DELAUNAY_H
+#define CGAL_INTRINSIC_PARAMETERIZATION_PLANAR_INTRINSIC_DELAUNAY_H
+
+#include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
+
+#include <cstddef>
+#include <deque>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_parameterization {
+
+/// What `make_planar_intrinsic_Delaunay()` did.
+struct Delaunay_flip_statistics {
+  std::size_t flips = 0;                ///< flips performed
+  std::size_t blocked = 0;              ///< non-Delaunay edges left because a flip would break simplicity
+  std::size_t blocked_edge_exists = 0;  ///< ... of which: the new edge already exists
+  std::size_t blocked_degree = 0;       ///< ... of which: an endpoint's degree would be too low
+  std::size_t rounding_ties = 0;        ///< non-Delaunay edges whose flipped edge would be non-Delaunay too:
+                                        ///< a cocircular quad whose rounded lengths make both diagonals
+                                        ///< fail the exact test; left unflipped (no endless flipping)
+  std::size_t candidates = 0;           ///< edges popped from the queue
+  bool hit_flip_limit = false;          ///< stopped by `max_flips` (not expected in practice)
+};
+
+/// Flips non-Delaunay interior edges of `tr` (FIFO queue of all edges; after a
+/// flip the four outer edges of the diamond are enqueued) while every flip is
+/// admissible (`check_flip() == Flip_status::OK`) and the new edge passes the
+/// Delaunay test too (see `rounding_ties`). The Delaunay test is exact on the
+/// stored lengths. `max_flips` (0: 50 × number of edges) guards against
+/// endless flipping on adversarial rounding; hitting it is reported.
+template <class GeomTraits>
+Delaunay_flip_statistics make_planar_intrinsic_Delaunay(Intrinsic_triangulation<GeomTraits>& tr,
+                                                        std::size_t max_flips = 0) {
+  typedef Intrinsic_triangulation<GeomTraits> Tr;
+  typedef typename Tr::edge_descriptor edge_descriptor;
+  typedef typename Tr::halfedge_descriptor halfedge_descriptor;
+  const auto& m = tr.mesh();
+  if (max_flips == 0) max_flips = 50 * tr.number_of_edges() + 100;
+
+  Delaunay_flip_statistics st;
+  std::deque<edge_descriptor> queue;
+  std::vector<char> queued(m.number_of_edges(), 0);
+  for (edge_descriptor e : m.edges())
+    if (!m.is_border(e)) {
+      queue.push_back(e);
+      queued[e.idx()] = 1;
+    }
+  auto push = [&](halfedge_descriptor h) {
+    const edge_descriptor e = m.edge(h);
+    if (!queued[e.idx()] && !m.is_border(e)) {
+      queued[e.idx()] = 1;
+      queue.push_back(e);
+    }
+  };
+  // A blocked edge can become flippable when a flip elsewhere removes the
+  // edge that blocked it or raises an endpoint's degree: when the queue runs
+  // dry, blocked edges are swept back in until a sweep finds none.
+  std::vector<edge_descriptor> blocked;
+  for (;;) {
+    while (!queue.empty()) {
+      const edge_descriptor e = queue.front();
+      queue.pop_front();
+      queued[e.idx()] = 0;
+      ++st.candidates;
+      const typename Tr::Diamond d = tr.diamond(e);
+      if (is_locally_delaunay(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj)) continue;
+      if (tr.check_flip(d) != Flip_status::OK) {
+        blocked.push_back(e);
+        continue;
+      }
+      if (st.flips == max_flips) {
+        st.hit_flip_limit = true;
+        queue.clear();
+        break;
+      }
+      const double new_length = Tr::flipped_length(d);
+      const typename Tr::Diamond f = Tr::flipped_diamond(d, new_length);
+      if (!is_locally_delaunay(f.l_ij, f.l_jk, f.l_ki, f.l_il, f.l_lj)) continue; // rounding tie
+      const halfedge_descriptor h = tr.flip(d, new_length);
+      ++st.flips;
+      const halfedge_descriptor o = m.opposite(h);
+      push(m.next(h));
+      push(m.prev(h));
+      push(m.next(o));
+      push(m.prev(o));
+    }
+    if (st.hit_flip_limit) break;
+    bool again = false;
+    for (edge_descriptor e : blocked)
+      if (!tr.is_locally_delaunay(e) && tr.check_flip(e) == Flip_status::OK) {
+        push(m.halfedge(e));
+        again = true;
+      }
+    blocked.clear();
+    if (!again) break;
+  }
+  for (edge_descriptor e : m.edges()) {
+    if (tr.is_locally_delaunay(e)) continue;
+    const typename Tr::Diamond d = tr.diamond(e);
+    const Flip_status s = tr.check_flip(d);
+    if (s == Flip_status::OK) {
+      ++st.rounding_ties;
+      continue;
+    }
+    ++st.blocked;
+    if (s == Flip_status::EDGE_EXISTS) ++st.blocked_edge_exists;
+    if (s == Flip_status::DEGREE_TOO_LOW) ++st.blocked_degree;
+  }
+  return st;
+}
+
+} // namespace Intrinsic_parameterization
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_PARAMETERIZATION_PLANAR_INTRINSIC_DELAUNAY_H

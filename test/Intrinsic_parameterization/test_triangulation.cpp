@@ -1,0 +1,327 @@
+// Tests of Intrinsic_triangulation (construction, flips, observers) and of the
+// planar intrinsic Delaunay flipping: invariants, not golden numbers.
+#define BOOST_TEST_MODULE test_triangulation
+#include <boost/test/unit_test.hpp>
+
+#include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
+#include <CGAL/Intrinsic_parameterization/planar_intrinsic_Delaunay.h>
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/io.h>
+
+#include <filesystem>
+
+#include <cmath>
+#include <random>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace IP = CGAL::Intrinsic_parameterization;
+typedef CGAL::Epick K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef IP::Intrinsic_triangulation<> Tr;
+
+namespace {
+
+const std::vector<std::string> kRepoMeshes = {
+    "cgal_nefertiti", "instyx_cathead",        "optcuts_cat", "instyx_hemisphere_small",
+    "libigl_grid",    "cgal_alstom_test4_cc0", "cgal_patch-20"};
+
+std::string repo_mesh(const std::string& name) {
+  return std::string(IP_TEST_DATA) + "/meshes/" + name + ".off";
+}
+
+template <class M>
+M load(const std::string& path) {
+  M m;
+  BOOST_TEST_REQUIRE(CGAL::IO::read_polygon_mesh(path, m), "cannot read " << path);
+  return m;
+}
+
+double mesh_area(const Mesh& m) {
+  double a = 0;
+  for (auto f : m.faces()) {
+    auto h = m.halfedge(f);
+    a += std::sqrt(CGAL::to_double(CGAL::squared_area(
+        m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h))))));
+  }
+  return a;
+}
+
+// Simple, planar triangulation of a disk: valid halfedge structure, no
+// self-loop, no duplicate edge, interior degree >= 3, boundary degree >= 2.
+void check_simple_planar(const Tr& tr) {
+  const auto& m = tr.mesh();
+  BOOST_TEST_REQUIRE(CGAL::is_valid_polygon_mesh(m));
+  BOOST_TEST_REQUIRE(CGAL::is_triangle_mesh(m));
+  std::set<std::pair<std::size_t, std::size_t>> seen;
+  for (auto e : m.edges()) {
+    auto h = m.halfedge(e);
+    std::size_t a = m.source(h).idx(), b = m.target(h).idx();
+    BOOST_TEST_REQUIRE(a != b, "self-loop at vertex " << a);
+    if (a > b) std::swap(a, b);
+    BOOST_TEST_REQUIRE(seen.insert({a, b}).second, "duplicate edge " << a << "-" << b);
+  }
+  for (auto v : m.vertices()) {
+    const std::size_t deg = m.degree(v);
+    BOOST_TEST_REQUIRE(deg == tr.degree(v));
+    BOOST_TEST_REQUIRE(deg >= (tr.is_border(v) ? 2u : 3u), "vertex " << v.idx() << " degree " << deg);
+  }
+  IP::Intrinsic_triangulation<>::face_descriptor bad;
+  BOOST_TEST_REQUIRE(tr.has_valid_triangles(&bad), "invalid triangle " << bad.idx());
+}
+
+// Area is ill-conditioned in the lengths for a triangle with an angle near pi:
+// one ulp on a length moves it by ~ L^2 * 1e-8. A flip that creates such a
+// triangle (possible only in exactly flat, nearly degenerate diamonds such as
+// the collinear corners of a regular grid) cannot preserve area to 1e-12.
+bool creates_needle(const Tr& tr, Tr::edge_descriptor e) {
+  const Tr::Diamond d = tr.diamond(e);
+  const double kl = Tr::flipped_length(d);
+  const double L = std::max({d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj, kl});
+  const double a1 = IP::internal::triangle_area(kl, d.l_lj, d.l_jk);
+  const double a2 = IP::internal::triangle_area(kl, d.l_ki, d.l_il);
+  return std::min(a1, a2) < 1e-6 * L * L;
+}
+
+struct Counting_observer : Tr::Flip_observer {
+  int before = 0, after = 0;
+  Tr::vertex_descriptor k, l;
+  void before_flip(const Tr& t, Tr::halfedge_descriptor h) override {
+    ++before;
+    k = t.mesh().target(t.mesh().next(h));
+    l = t.mesh().target(t.mesh().next(t.mesh().opposite(h)));
+  }
+  void after_flip(const Tr& t, Tr::halfedge_descriptor h) override {
+    ++after;
+    BOOST_TEST(t.mesh().source(h) == k);
+    BOOST_TEST(t.mesh().target(h) == l);
+  }
+};
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(construction_from_three_mesh_types) {
+  const std::string path = repo_mesh("cgal_nefertiti");
+  const Mesh sm = load<Mesh>(path);
+  const Tr t1(sm);
+  BOOST_TEST_REQUIRE(t1.is_valid());
+  BOOST_TEST(t1.number_of_vertices() == sm.number_of_vertices());
+  BOOST_TEST(t1.number_of_faces() == sm.number_of_faces());
+  for (auto e : t1.mesh().edges()) {
+    auto h = t1.mesh().halfedge(e);
+    const double d = std::sqrt(CGAL::squared_distance(sm.point(Mesh::Vertex_index(t1.mesh().source(h))),
+                                                      sm.point(Mesh::Vertex_index(t1.mesh().target(h)))));
+    BOOST_TEST(t1.length(e) == d);
+  }
+  BOOST_TEST(std::abs(t1.total_area() - mesh_area(sm)) <= 1e-12 * mesh_area(sm));
+
+  typedef CGAL::Epeck EK;
+  const auto em = load<CGAL::Surface_mesh<EK::Point_3>>(path);
+  const Tr t2(em);
+  BOOST_TEST_REQUIRE(t2.is_valid());
+  typedef CGAL::Polyhedron_3<K> Poly;
+  const Poly poly = load<Poly>(path);
+  const Tr t3(poly);
+  BOOST_TEST_REQUIRE(t3.is_valid());
+  BOOST_TEST(t2.number_of_edges() == t1.number_of_edges());
+  BOOST_TEST(t3.number_of_edges() == t1.number_of_edges());
+  // same vertex order => same lengths sum (lengths from exact points round once)
+  double s1 = 0, s2 = 0, s3 = 0;
+  for (auto e : t1.mesh().edges()) s1 += t1.length(e);
+  for (auto e : t2.mesh().edges()) s2 += t2.length(e);
+  for (auto e : t3.mesh().edges()) s3 += t3.length(e);
+  BOOST_TEST(std::abs(s1 - s2) <= 1e-12 * s1);
+  BOOST_TEST(std::abs(s1 - s3) <= 1e-12 * s1);
+  BOOST_TEST(std::abs(t2.total_area() - t1.total_area()) <= 1e-12 * t1.total_area());
+}
+
+BOOST_AUTO_TEST_CASE(non_triangle_input_is_reported) {
+  Mesh quad;
+  auto a = quad.add_vertex({0, 0, 0}), b = quad.add_vertex({1, 0, 0}),
+       c = quad.add_vertex({1, 1, 0}), d = quad.add_vertex({0, 1, 0});
+  quad.add_face(a, b, c, d);
+  const Tr t(quad);
+  BOOST_TEST(!t.is_valid());
+  BOOST_TEST(t.error().find("face 0") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(flip_and_flip_back_restore_everything) {
+  for (const std::string& name : kRepoMeshes) {
+    const Mesh sm = load<Mesh>(repo_mesh(name));
+    Tr tr(sm);
+    Counting_observer obs;
+    tr.add_observer(&obs);
+    const double area0 = tr.total_area();
+    std::size_t flipped = 0, not_back = 0, needles = 0;
+    double max_ulps = 0;
+    for (auto e : sm.edges()) {
+      const Tr::edge_descriptor te(e.idx());
+      if (tr.check_flip(te) != IP::Flip_status::OK) continue;
+      if (creates_needle(tr, te)) {
+        ++needles;
+        continue;
+      }
+      const auto h = tr.mesh().halfedge(te);
+      const auto i = tr.mesh().source(h), j = tr.mesh().target(h);
+      const double len = tr.length(te);
+      const double a_before = tr.area(tr.mesh().face(h)) + tr.area(tr.mesh().face(tr.mesh().opposite(h)));
+      tr.flip(te);
+      const double a_after = tr.area(tr.mesh().face(h)) + tr.area(tr.mesh().face(tr.mesh().opposite(h)));
+      BOOST_TEST(std::abs(a_after - a_before) <= 1e-12 * area0);
+      if (tr.check_flip(te) != IP::Flip_status::OK) {
+        // the same quad, but its angle at k or l was within rounding of pi
+        ++not_back;
+        continue;
+      }
+      // sensitivity of the flipped-back length to the one rounding of |kl|
+      const Tr::Diamond d1 = tr.diamond(te);
+      const double step = 1e-7 * d1.l_ij;
+      auto back = [&](double kl) {
+        return IP::internal::flipped_diagonal_length(kl, d1.l_jk, d1.l_ki, d1.l_il, d1.l_lj);
+      };
+      const double sens = std::abs(back(d1.l_ij + step) - back(d1.l_ij - step)) / (2 * step);
+      tr.flip(te);
+      BOOST_TEST(tr.mesh().source(h) == j); // h is now j->i
+      BOOST_TEST(tr.mesh().target(h) == i);
+      // allowed: a few ulps of our own plus the inherent amplification of the
+      // half-ulp rounding of the new diagonal (measured by `sens`)
+      auto ulp = [](double x) { return std::nextafter(x, 2 * x) - x; };
+      const double err = std::abs(tr.length(te) - len);
+      const double inherent = sens * 0.5 * ulp(d1.l_ij);
+      const double ulps = (err - inherent) / ulp(len);
+      max_ulps = std::max(max_ulps, ulps);
+      // the CAD part has triangles of aspect ratio ~2e4: there the evaluation
+      // itself loses digits, and only a relative bound is meaningful
+      const bool ill_conditioned = inherent > 100 * ulp(len) || name == "cgal_alstom_test4_cc0";
+      if (ill_conditioned) BOOST_TEST(err <= 1e-9 * len);
+      else BOOST_TEST(ulps <= 4.0, name << ": flip back changed the length by " << err / ulp(len)
+                                   << " ulps (inherent: " << inherent / ulp(len) << ")");
+      ++flipped;
+    }
+    BOOST_TEST(flipped > 0u);
+    BOOST_TEST(not_back <= flipped / 100, name << ": " << not_back << " flips could not be undone");
+    BOOST_TEST_MESSAGE(name << ": " << flipped << " flip/flip-back pairs, max error beyond conditioning " << max_ulps
+                            << " ulps, " << not_back << " not undoable, " << needles
+                            << " skipped (would create a needle)");
+    BOOST_TEST(obs.before == int(2 * flipped + not_back));
+    BOOST_TEST(obs.after == int(2 * flipped + not_back));
+    BOOST_TEST(std::abs(tr.total_area() - area0) <= 1e-12 * area0);
+    check_simple_planar(tr);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(random_flip_sequences_keep_the_triangulation_simple) {
+  std::mt19937 rng(12345);
+  for (const std::string& name : kRepoMeshes) {
+    const Mesh sm = load<Mesh>(repo_mesh(name));
+    Tr tr(sm);
+    const double area0 = tr.total_area();
+    std::uniform_int_distribution<std::size_t> pick(0, tr.number_of_edges() - 1);
+    std::size_t done = 0, needles = 0;
+    std::size_t refused[6] = {0, 0, 0, 0, 0, 0};
+    for (int it = 0; it < 20000; ++it) {
+      const Tr::edge_descriptor e(pick(rng));
+      if (!tr.is_border(e) && tr.check_flip(e) == IP::Flip_status::OK && creates_needle(tr, e)) {
+        ++needles;
+        continue;
+      }
+      const double a_before = tr.total_area();
+      const IP::Flip_status s = tr.flip_if_possible(e);
+      ++refused[int(s)];
+      if (s == IP::Flip_status::OK) {
+        ++done;
+        BOOST_TEST_REQUIRE(std::abs(tr.total_area() - a_before) <= 1e-12 * a_before);
+      }
+    }
+    BOOST_TEST(done > 100u);
+    BOOST_TEST_MESSAGE(name << ": " << done << " random flips; refused boundary " << refused[1]
+                            << ", not convex " << refused[2] << ", edge exists " << refused[4]
+                            << ", degree " << refused[5] << "; skipped " << needles
+                            << " that would create a needle");
+    check_simple_planar(tr);
+    BOOST_TEST(std::abs(tr.total_area() - area0) <= 1e-10 * area0);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(triangulation_is_a_face_graph) {
+  const Mesh sm = load<Mesh>(repo_mesh("optcuts_cat"));
+  Tr tr(sm);
+  IP::make_planar_intrinsic_Delaunay(tr);
+  // Generic CGAL/BGL code runs on the intrinsic connectivity.
+  Tr::Triangle_mesh m = tr.mesh();
+  auto fcc = m.add_property_map<Tr::face_descriptor, std::size_t>("f:cc").first;
+  BOOST_TEST(CGAL::Polygon_mesh_processing::connected_components(m, fcc) == 1u);
+  std::size_t borders = 0;
+  for (auto h : halfedges(tr.mesh()))
+    if (is_border(h, tr.mesh())) ++borders;
+  BOOST_TEST(borders > 0u);
+}
+
+namespace {
+void check_delaunay_result(const Mesh& sm, const std::string& name) {
+  Tr tr(sm);
+  BOOST_TEST_REQUIRE(tr.is_valid(), name << ": " << tr.error());
+  const double area0 = tr.total_area();
+  const IP::Delaunay_flip_statistics st = IP::make_planar_intrinsic_Delaunay(tr);
+  BOOST_TEST(!st.hit_flip_limit);
+  std::size_t non_delaunay = 0, ties = 0;
+  for (auto e : tr.mesh().edges()) {
+    if (tr.is_locally_delaunay(e)) continue;
+    const IP::Flip_status s = tr.check_flip(e);
+    if (s == IP::Flip_status::OK) {
+      // allowed only for a quad that is cocircular up to the rounding of the
+      // lengths: the flipped edge fails the exact Delaunay test as well
+      const Tr::Diamond d = tr.diamond(e);
+      const Tr::Diamond f = Tr::flipped_diamond(d, Tr::flipped_length(d));
+      BOOST_TEST_REQUIRE(!IP::is_locally_delaunay(f.l_ij, f.l_jk, f.l_ki, f.l_il, f.l_lj),
+                         name << ": flippable non-Delaunay edge " << e.idx() << " left");
+      ++ties;
+      continue;
+    }
+    ++non_delaunay;
+    // a remaining non-Delaunay edge must be one whose flip breaks simplicity
+    BOOST_TEST_REQUIRE((s == IP::Flip_status::EDGE_EXISTS || s == IP::Flip_status::DEGREE_TOO_LOW),
+                       name << ": non-Delaunay edge left with status " << s);
+  }
+  BOOST_TEST(non_delaunay == st.blocked);
+  BOOST_TEST(ties == st.rounding_ties);
+  check_simple_planar(tr);
+  BOOST_TEST(std::abs(tr.total_area() - area0) <= 1e-11 * area0);
+  BOOST_TEST_MESSAGE(name << ": F=" << sm.number_of_faces() << " flips=" << st.flips
+                          << " blocked=" << st.blocked << " rounding ties=" << st.rounding_ties);
+}
+} // namespace
+
+BOOST_AUTO_TEST_CASE(planar_delaunay_on_repository_meshes) {
+  for (const std::string& name : kRepoMeshes) check_delaunay_result(load<Mesh>(repo_mesh(name)), name);
+}
+
+// Full sweep over the shared corpus (meshes under 5k faces); skipped in the
+// default run, executed by the CTest entry labelled "corpus".
+BOOST_AUTO_TEST_CASE(planar_delaunay_corpus_sweep, *boost::unit_test::disabled()) {
+  namespace fs = std::filesystem;
+  const fs::path dir(IP_SHARED_MESHES);
+  if (!fs::is_directory(dir)) {
+    BOOST_TEST_MESSAGE("corpus not present at " << dir << ": skipped");
+    return;
+  }
+  std::size_t tested = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".off") continue;
+    Mesh sm;
+    if (!CGAL::IO::read_polygon_mesh(entry.path().string(), sm)) continue;
+    if (sm.number_of_faces() >= 5000) continue;
+    check_delaunay_result(sm, entry.path().stem().string());
+    ++tested;
+  }
+  BOOST_TEST(tested > 10u);
+}

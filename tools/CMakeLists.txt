@@ -1,0 +1,10 @@
+# The command-line program (the main job).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/intrinsic_parameterize.cpp)
+  add_executable(intrinsic_parameterize intrinsic_parameterize.cpp)
+  target_link_libraries(intrinsic_parameterize PRIVATE ip_internal_flags Boost::program_options)
+  if(PNG_FOUND)
+    target_link_libraries(intrinsic_parameterize PRIVATE PNG::PNG)
+    target_compile_definitions(intrinsic_parameterize PRIVATE CGAL_IP_HAVE_PNG)
+  endif()
+  install(TARGETS intrinsic_parameterize)
+endif()
