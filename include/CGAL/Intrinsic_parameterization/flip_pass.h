@@ -1,0 +1,291 @@
+// Copyright (c) 2026 Intrinsic_parameterization contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// One pass of energy-decreasing intrinsic flips at fixed UVs (paper Sec. 4,
+// the inner loop of Algorithm 1). A flip is taken when it is admissible —
+// interior edge, exact strict intrinsic convexity, strict UV convexity (both
+// new UV triangles positively oriented, exact orientation), the
+// triangulation stays simple and planar — and it lowers the energy of its
+// diamond (Eq. 8, from the four triangles' lengths and UVs alone) by more
+// than a relative threshold tau. Candidates are evaluated from lengths, and
+// only accepted flips touch the triangulation (no flip-to-try).
+
+#ifndef CGAL_INTRINSIC_PARAMETERIZATION_FLIP_PASS_H
+#define CGAL_INTRINSIC_PARAMETERIZATION_FLIP_PASS_H
+
+#include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
+#include <CGAL/Intrinsic_parameterization/energies/triangle_energy.h>
+#include <CGAL/Intrinsic_parameterization/predicates.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <boost/heap/d_ary_heap.hpp>
+
+#include <Eigen/Core>
+
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <deque>
+#include <limits>
+#include <random>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_parameterization {
+
+/// Order in which candidate edges are visited by a flip pass.
+enum class Flip_order {
+  Queue,  ///< FIFO queue of all interior edges; flipped diamonds' outer edges are appended
+  Greedy, ///< largest energy decrease first (mutable priority queue, updated after each flip)
+  Random  ///< uniformly random among the pending edges, from a seeded generator
+};
+
+/// Options of `flip_pass()`.
+struct Flip_pass_options {
+  Flip_order order = Flip_order::Queue;
+  unsigned int seed = 0; ///< for `Flip_order::Random`: same seed, same result, bit for bit
+  /// A flip is accepted when ΔE < −tau · |E_diamond| (E_diamond: energy of the two
+  /// old triangles). The default 1e-12 is ~5000 ulps: far above the rounding
+  /// noise of a diamond's energy, far below any decrease worth having, and it
+  /// prevents cycling between two triangulations of equal energy.
+  double tau = 1e-12;
+  /// Hard cap on flips in one pass (0: 20 × number of edges); hitting it is reported.
+  std::size_t max_flips = 0;
+  /// Record every accepted flip (edge index, ΔE, whether the old edge was
+  /// intrinsically Delaunay) — for tests and analysis.
+  bool record_flips = false;
+};
+
+/// One accepted flip, when `Flip_pass_options::record_flips` is set.
+struct Flip_record {
+  std::size_t edge;
+  double delta_energy;
+  bool old_edge_was_delaunay; ///< exact local Delaunay test on the old edge
+};
+
+/// What a flip pass did. Rejections count candidate evaluations, so an edge
+/// visited several times is counted each time.
+struct Flip_pass_statistics {
+  std::size_t flips = 0;
+  std::size_t candidates = 0;         ///< interior edges evaluated
+  std::size_t rejected_not_convex = 0; ///< intrinsic diamond not strictly convex
+  std::size_t rejected_uv_not_convex = 0; ///< UV quadrilateral not strictly convex
+  std::size_t rejected_not_simple = 0; ///< new edge exists already / same opposite vertex
+  std::size_t rejected_degree = 0;     ///< a vertex would drop below its minimal degree
+  std::size_t rejected_no_decrease = 0; ///< admissible, but ΔE ≥ −tau·|E_diamond|
+  double energy_change = 0;            ///< Σ ΔE of the accepted flips (raw energy units)
+  bool hit_flip_limit = false;
+  double seconds = 0;
+  std::vector<Flip_record> records;
+};
+
+namespace internal {
+
+// Energy of the triangle of halfedge h (corners source(h), target(h), the third).
+template <class Energy, class Tr>
+double face_energy(const Energy& energy, const Tr& tr, typename Tr::halfedge_descriptor h,
+                   const std::vector<Eigen::Vector2d>& uv) {
+  const auto& m = tr.mesh();
+  const std::array<double, 3> L = tr.face_lengths(h);
+  return triangle_energy(energy, Rest_triangle(L[0], L[1], L[2]), uv[m.source(h).idx()],
+                         uv[m.target(h).idx()], uv[m.target(m.next(h)).idx()]);
+}
+
+// The evaluation of one candidate flip.
+struct Flip_candidate {
+  Flip_status status = Flip_status::OK;
+  bool uv_convex = false;
+  double new_length = 0;
+  double delta = 0;    // E(new) - E(old)
+  double old_energy = 0;
+};
+
+template <class Energy, class Tr>
+Flip_candidate evaluate_flip(const Energy& energy, const Tr& tr, const typename Tr::Diamond& d,
+                             const std::vector<Eigen::Vector2d>& uv,
+                             const std::vector<double>& face_energy_cache) {
+  typedef CGAL::Epick::Point_2 P2;
+  Flip_candidate c;
+  c.status = tr.check_flip(d);
+  if (c.status != Flip_status::OK) return c;
+  const Eigen::Vector2d &ui = uv[d.i.idx()], &uj = uv[d.j.idx()], &uk = uv[d.k.idx()],
+                        &ul = uv[d.l.idx()];
+  c.uv_convex = is_strictly_convex_uv_quad(P2(ui.x(), ui.y()), P2(uj.x(), uj.y()),
+                                           P2(uk.x(), uk.y()), P2(ul.x(), ul.y()));
+  if (!c.uv_convex) return c;
+  const auto& m = tr.mesh();
+  c.new_length = Tr::flipped_length(d);
+  // new triangles (k, l, j) and (l, k, i)
+  const double e_new =
+      triangle_energy(energy, Rest_triangle(c.new_length, d.l_lj, d.l_jk), uk, ul, uj) +
+      triangle_energy(energy, Rest_triangle(c.new_length, d.l_ki, d.l_il), ul, uk, ui);
+  c.old_energy = face_energy_cache[m.face(d.h).idx()] +
+                 face_energy_cache[m.face(m.opposite(d.h)).idx()];
+  c.delta = e_new - c.old_energy;
+  if (!std::isfinite(c.delta)) c.delta = std::numeric_limits<double>::infinity();
+  return c;
+}
+
+} // namespace internal
+
+/// Runs one pass of admissible, energy-decreasing flips on `tr` at the fixed
+/// UVs `uv` (indexed by vertex index), visiting edges in `options.order`.
+/// Every accepted flip strictly lowers the total energy; the UV triangulation
+/// stays a planar embedding where it was one (both new UV triangles are
+/// positively oriented).
+template <class Energy, class GeomTraits>
+Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
+                               const std::vector<Eigen::Vector2d>& uv, const Energy& energy,
+                               const Flip_pass_options& options = Flip_pass_options()) {
+  typedef Intrinsic_triangulation<GeomTraits> Tr;
+  typedef typename Tr::edge_descriptor edge_descriptor;
+  typedef typename Tr::halfedge_descriptor halfedge_descriptor;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto& m = tr.mesh();
+  Flip_pass_statistics st;
+  const std::size_t max_flips = options.max_flips ? options.max_flips : 20 * m.number_of_edges();
+
+  std::vector<double> fe(m.number_of_faces());
+  for (auto f : m.faces()) fe[f.idx()] = internal::face_energy(energy, tr, m.halfedge(f), uv);
+
+  // Evaluates e and flips it when accepted (the face energy cache follows).
+  auto try_flip = [&](edge_descriptor e) -> bool {
+    ++st.candidates;
+    const typename Tr::Diamond d = tr.diamond(e);
+    const internal::Flip_candidate c = internal::evaluate_flip(energy, tr, d, uv, fe);
+    switch (c.status) {
+    case Flip_status::OK:
+      break;
+    case Flip_status::NOT_CONVEX:
+      ++st.rejected_not_convex;
+      return false;
+    case Flip_status::DEGREE_TOO_LOW:
+      ++st.rejected_degree;
+      return false;
+    case Flip_status::BOUNDARY_EDGE:
+      return false;
+    default:
+      ++st.rejected_not_simple;
+      return false;
+    }
+    if (!c.uv_convex) {
+      ++st.rejected_uv_not_convex;
+      return false;
+    }
+    if (!(c.delta < -options.tau * std::abs(c.old_energy))) {
+      ++st.rejected_no_decrease;
+      return false;
+    }
+    if (st.flips == max_flips) {
+      st.hit_flip_limit = true;
+      return false;
+    }
+    if (options.record_flips)
+      st.records.push_back({e.idx(), c.delta,
+                            is_locally_delaunay(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj)});
+    const halfedge_descriptor h = tr.flip(d, c.new_length);
+    fe[m.face(h).idx()] = internal::face_energy(energy, tr, h, uv);
+    fe[m.face(m.opposite(h)).idx()] = internal::face_energy(energy, tr, m.opposite(h), uv);
+    ++st.flips;
+    st.energy_change += c.delta;
+    return true;
+  };
+  auto outer_edges = [&](halfedge_descriptor h) {
+    const halfedge_descriptor o = m.opposite(h);
+    return std::array<edge_descriptor, 4>{m.edge(m.next(h)), m.edge(m.prev(h)), m.edge(m.next(o)),
+                                          m.edge(m.prev(o))};
+  };
+
+  if (options.order == Flip_order::Greedy) {
+    // max-heap on -ΔE with handles so that priorities follow the flips
+    struct Item {
+      double gain;
+      std::size_t edge;
+      bool operator<(const Item& o) const {
+        return gain < o.gain || (gain == o.gain && edge > o.edge);
+      }
+    };
+    typedef boost::heap::d_ary_heap<Item, boost::heap::arity<4>, boost::heap::mutable_<true>> Heap;
+    Heap heap;
+    std::vector<typename Heap::handle_type> handle(m.number_of_edges());
+    std::vector<char> in_heap(m.number_of_edges(), 0);
+    auto gain_of = [&](edge_descriptor e) {
+      const typename Tr::Diamond d = tr.diamond(e);
+      const internal::Flip_candidate c = internal::evaluate_flip(energy, tr, d, uv, fe);
+      if (c.status != Flip_status::OK || !c.uv_convex) return -1.0;
+      return -c.delta - options.tau * std::abs(c.old_energy); // > 0: worth flipping
+    };
+    auto update = [&](edge_descriptor e) {
+      if (m.is_border(e)) return;
+      const double g = gain_of(e);
+      if (in_heap[e.idx()]) {
+        if (g > 0)
+          heap.update(handle[e.idx()], Item{g, e.idx()});
+        else {
+          heap.erase(handle[e.idx()]);
+          in_heap[e.idx()] = 0;
+        }
+      } else if (g > 0) {
+        handle[e.idx()] = heap.push(Item{g, e.idx()});
+        in_heap[e.idx()] = 1;
+      }
+    };
+    for (edge_descriptor e : m.edges()) update(e);
+    while (!heap.empty()) {
+      const Item top = heap.top();
+      heap.pop();
+      const edge_descriptor e(top.edge);
+      in_heap[e.idx()] = 0;
+      if (!try_flip(e)) {
+        if (st.hit_flip_limit) break;
+        continue;
+      }
+      for (edge_descriptor o : outer_edges(m.halfedge(e))) update(o);
+    }
+  } else {
+    // FIFO queue or seeded random bag over the pending edges
+    std::vector<edge_descriptor> pending;
+    std::deque<edge_descriptor> fifo;
+    std::vector<char> queued(m.number_of_edges(), 0);
+    std::mt19937_64 rng(options.seed);
+    const bool random = options.order == Flip_order::Random;
+    auto push = [&](edge_descriptor e) {
+      if (queued[e.idx()] || m.is_border(e)) return;
+      queued[e.idx()] = 1;
+      if (random)
+        pending.push_back(e);
+      else
+        fifo.push_back(e);
+    };
+    for (edge_descriptor e : m.edges()) push(e);
+    for (;;) {
+      edge_descriptor e;
+      if (random) {
+        if (pending.empty()) break;
+        const std::size_t k =
+            std::uniform_int_distribution<std::size_t>(0, pending.size() - 1)(rng);
+        e = pending[k];
+        pending[k] = pending.back();
+        pending.pop_back();
+      } else {
+        if (fifo.empty()) break;
+        e = fifo.front();
+        fifo.pop_front();
+      }
+      queued[e.idx()] = 0;
+      if (!try_flip(e)) {
+        if (st.hit_flip_limit) break;
+        continue;
+      }
+      for (edge_descriptor o : outer_edges(m.halfedge(e))) push(o);
+    }
+  }
+  st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return st;
+}
+
+} // namespace Intrinsic_parameterization
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_PARAMETERIZATION_FLIP_PASS_H
