@@ -70,6 +70,14 @@ if(IP_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()
 
+# Reference manual: `cmake --build build --target doc` (needs doxygen).
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  configure_file(doc/Intrinsic_parameterization/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(doc COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+                    COMMENT "Building the manual with Doxygen" VERBATIM)
+endif()
+
 # Install the headers and an exported CMake package so that other projects can
 #   find_package(Intrinsic_parameterization) and link CGAL::Intrinsic_parameterization.
 include(GNUInstallDirs)

@@ -1,0 +1,149 @@
+// Copyright (c) 2026 Intrinsic_parameterization contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Algorithm 1 of the paper: alternate between optimizing the UV positions on
+// the current intrinsic triangulation and a pass of admissible,
+// energy-decreasing intrinsic flips at fixed UVs, until a pass flips nothing.
+// The position optimizer is a callable (see `Position_step_result`), so this
+// loop is the same for every energy; `parameterize()` binds the energy's
+// default optimizer.
+
+#ifndef CGAL_INTRINSIC_PARAMETERIZATION_ALTERNATING_MINIMIZATION_H
+#define CGAL_INTRINSIC_PARAMETERIZATION_ALTERNATING_MINIMIZATION_H
+
+#include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
+#include <CGAL/Intrinsic_parameterization/flip_pass.h>
+#include <CGAL/Intrinsic_parameterization/planar_intrinsic_Delaunay.h>
+
+#include <Eigen/Core>
+
+#include <chrono>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_parameterization {
+
+/// Which intrinsic triangulation the alternation starts from.
+enum class Initial_triangulation {
+  Input,   ///< the input mesh's own triangulation (the paper's default)
+  Delaunay ///< the planar intrinsic Delaunay triangulation (paper Sec. 6)
+};
+
+/// What a position step reports back to the alternation.
+struct Position_step_result {
+  bool ok = true;          ///< false: the optimizer failed, `message` says why
+  std::string message;
+  double energy = 0;       ///< raw energy (sum of area × density) after the step
+  std::size_t iterations = 0;
+  bool converged = true;   ///< false when stopped by an iteration budget or cap
+  bool hit_cap = false;    ///< stopped by the optimizer's own iteration cap
+};
+
+/// Options of `alternating_minimization()`.
+struct Alternation_options {
+  bool flips = true;                         ///< false: positions only (the baseline)
+  Initial_triangulation initial = Initial_triangulation::Input;
+  Flip_pass_options flip;                    ///< order, seed, tau of each flip pass
+  /// 0: optimize positions to convergence before each flip pass (Algorithm 1).
+  /// K > 0: flip every K inner iterations of an iterative optimizer.
+  std::size_t flip_every = 0;
+  std::size_t max_outer = 100; ///< cap on outer iterations (reported when hit)
+};
+
+/// One outer iteration: a position step followed by a flip pass.
+struct Outer_iteration_record {
+  double energy_after_positions = 0; ///< raw energy
+  double energy_after_flips = 0;     ///< raw energy
+  std::size_t position_iterations = 0;
+  bool positions_converged = true;
+  Flip_pass_statistics flip_pass;    ///< flips made and rejected, by reason
+  double seconds_positions = 0;
+  double seconds_flips = 0;
+};
+
+/// Result of `alternating_minimization()`.
+struct Alternation_result {
+  bool ok = true;
+  std::string message;
+  Delaunay_flip_statistics initial_delaunay; ///< when starting from the Delaunay triangulation
+  double seconds_initial_delaunay = 0;
+  std::vector<Outer_iteration_record> iterations;
+  double energy = 0;          ///< final raw energy
+  std::size_t total_flips = 0;
+  bool hit_max_outer = false;
+  double seconds = 0;
+};
+
+/// Runs Algorithm 1 on `tr` (modified in place) and `uv` (indexed by vertex
+/// index; the starting UVs, updated in place).
+///
+/// `position_step(tr, uv, max_iterations)` must optimize `uv` on the current
+/// `tr` (warm-started from `uv`), running at most `max_iterations` inner
+/// iterations when that is nonzero, and return a `Position_step_result`.
+/// Energy is non-increasing along the records when the position step never
+/// increases it. When `max_outer` stops the loop right after a flip pass,
+/// one last position step makes the UVs optimal for the returned triangulation.
+template <class GeomTraits, class Energy, class PositionStep>
+Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>& tr,
+                                            std::vector<Eigen::Vector2d>& uv,
+                                            const Energy& energy, PositionStep&& position_step,
+                                            const Alternation_options& options = {}) {
+  typedef std::chrono::steady_clock Clock;
+  auto seconds_since = [](Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  };
+  const auto t_start = Clock::now();
+  Alternation_result res;
+  if (options.initial == Initial_triangulation::Delaunay) {
+    const auto t = Clock::now();
+    res.initial_delaunay = make_planar_intrinsic_Delaunay(tr);
+    res.seconds_initial_delaunay = seconds_since(t);
+  }
+  const std::size_t budget = options.flip_every;
+  for (std::size_t outer = 0;; ++outer) {
+    Outer_iteration_record rec;
+    auto t = Clock::now();
+    const Position_step_result p = position_step(tr, uv, budget);
+    rec.seconds_positions = seconds_since(t);
+    if (!p.ok) {
+      res.ok = false;
+      res.message = p.message;
+      res.iterations.push_back(rec);
+      break;
+    }
+    rec.energy_after_positions = p.energy;
+    rec.position_iterations = p.iterations;
+    rec.positions_converged = p.converged;
+    rec.energy_after_flips = p.energy;
+    if (options.flips) {
+      t = Clock::now();
+      rec.flip_pass = flip_pass(tr, uv, energy, options.flip);
+      rec.seconds_flips = seconds_since(t);
+      rec.energy_after_flips = p.energy + rec.flip_pass.energy_change;
+      res.total_flips += rec.flip_pass.flips;
+    }
+    res.energy = rec.energy_after_flips;
+    res.iterations.push_back(rec);
+    const bool flipped = options.flips && rec.flip_pass.flips > 0;
+    // Done when positions converged and no flip was made (with a budget, an
+    // unconverged position step continues even without flips).
+    if (!flipped && (p.converged || p.hit_cap || budget == 0)) break;
+    if (outer + 1 >= options.max_outer) {
+      res.hit_max_outer = true;
+      if (flipped) {
+        const Position_step_result last = position_step(tr, uv, std::size_t(0));
+        if (last.ok) res.energy = last.energy;
+      }
+      break;
+    }
+  }
+  res.seconds = seconds_since(t_start);
+  return res;
+}
+
+} // namespace Intrinsic_parameterization
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_PARAMETERIZATION_ALTERNATING_MINIMIZATION_H
