@@ -1,0 +1,240 @@
+// Copyright (c) 2026 Intrinsic_parameterization contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Exact, filtered predicates on intrinsic edge lengths: triangle validity,
+// strict convexity of a diamond (the condition for an intrinsic edge flip) and
+// the local Delaunay test, plus strict convexity of a UV quadrilateral.
+// "Exact" is meant in CGAL's EPICK sense: the lengths are doubles produced by
+// rounded constructions, but every decision taken on those doubles is exact.
+//
+// Method. ARCHITECTURE.md §4 states strict convexity at i as
+// N_k·√H_l + N_l·√H_k > 0 (a sum of cotangents). An equivalent test needs
+// neither square roots nor the Heron term H: for two angles θ, φ in (0, π),
+// θ + φ < π  ⇔  θ < π − φ  ⇔  cos θ > cos(π − φ) = −cos φ  ⇔  cos θ + cos φ > 0
+// (cos is strictly decreasing on [0, π]), with equality exactly when θ + φ = π.
+// The law of cosines turns cos θ + cos φ into a rational function whose
+// denominator is positive, so each predicate becomes the sign of a small
+// polynomial in the five lengths (degree 3 for convexity, 4 for Delaunay).
+// Each polynomial is evaluated once, generically on the number type: first
+// with CGAL::Interval_nt under CGAL::Protect_FPU_rounding (the idiom of
+// CGAL/Filtered_predicate.h), and only when the interval cannot decide with an
+// exact number type (CGAL::Mpzf when available, else CGAL::Exact_rational).
+// Triangle validity is decided exactly in plain double arithmetic.
+
+#ifndef CGAL_INTRINSIC_PARAMETERIZATION_PREDICATES_H
+#define CGAL_INTRINSIC_PARAMETERIZATION_PREDICATES_H
+
+#include <CGAL/config.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
+#include <CGAL/FPU.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Uncertain.h>
+#include <CGAL/enum.h>
+#include <CGAL/number_utils.h>
+#ifdef CGAL_USE_GMP
+#include <CGAL/Mpzf.h>
+#endif
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+namespace CGAL {
+namespace Intrinsic_parameterization {
+namespace internal {
+
+static_assert(std::numeric_limits<double>::is_iec559,
+              "the exact predicates on lengths assume IEEE-754 doubles");
+
+/// The exact number type of the fallback: ring operations on doubles only.
+#ifdef CGAL_HAS_MPZF
+typedef CGAL::Mpzf Exact_length_nt;
+#else
+typedef CGAL::Exact_rational Exact_length_nt;
+#endif
+
+typedef CGAL::Interval_nt<false> Length_interval; // needs Protect_FPU_rounding
+
+/// Exact `a < b + c` for finite doubles with `b, c > 0` (round-to-nearest).
+/// Let s = fl(b + c). If a ≠ s, the comparison with s decides: b + c rounds
+/// to s, so no double lies strictly between b + c and s. If a == s, with
+/// b ≥ c we have b ≤ a ≤ 2b, hence a − b is exact (Sterbenz) and
+/// a < b + c ⇔ a − b < c.
+inline bool less_than_sum(double a, double b, double c) {
+  const double s = b + c;
+  if (a != s) return a < s;
+  return b >= c ? (a - b < c) : (a - c < b);
+}
+
+/// Strict convexity of the diamond at i and at j, for two valid triangles
+/// (i, j, k) and (j, i, l), as the sign of two cosine sums.
+/// With l = l_ij, at i: cos(k i j) = N_k / (2 l l_ki), N_k = l² + l_ki² − l_jk²,
+/// cos(j i l) = N_l / (2 l l_il), N_l = l² + l_il² − l_lj², hence
+/// angle sum at i < π ⇔ N_k·l_il + N_l·l_ki > 0. At j likewise with
+/// M_k = l² + l_jk² − l_ki² = 2l² − N_k and M_l = 2l² − N_l:
+/// angle sum at j < π ⇔ M_k·l_lj + M_l·l_jk > 0.
+/// Returns `bool` for exact number types and `Uncertain<bool>` for intervals.
+template <class NT>
+typename Same_uncertainty_nt<bool, NT>::type
+convex_at_i_and_j(const NT& l_ij, const NT& l_jk, const NT& l_ki, const NT& l_il, const NT& l_lj) {
+  const NT L = l_ij * l_ij;
+  const NT Pk = (l_ki - l_jk) * (l_ki + l_jk); // l_ki² − l_jk²
+  const NT Pl = (l_il - l_lj) * (l_il + l_lj); // l_il² − l_lj²
+  const NT at_i = (L + Pk) * l_il + (L + Pl) * l_ki;
+  const NT at_j = (L - Pk) * l_lj + (L - Pl) * l_jk;
+  return CGAL_AND(CGAL::is_positive(at_i), CGAL::is_positive(at_j));
+}
+
+/// Sign of cot α + cot β (α at k in (i, j, k), β at l in (j, i, l)) for two
+/// valid triangles. α + β ∈ (0, 2π) and cot α + cot β = sin(α + β)/(sin α sin β),
+/// so the sign is that of π − (α + β), i.e. of cos α + cos β, i.e. of
+/// D_k·l_il·l_lj + D_l·l_ki·l_jk with D_k = l_ki² + l_jk² − l², D_l = l_il² + l_lj² − l².
+template <class NT>
+typename Same_uncertainty_nt<CGAL::Sign, NT>::type
+delaunay_sign_of(const NT& l_ij, const NT& l_jk, const NT& l_ki, const NT& l_il, const NT& l_lj) {
+  const NT L = l_ij * l_ij;
+  const NT Dk = l_ki * l_ki + l_jk * l_jk - L;
+  const NT Dl = l_il * l_il + l_lj * l_lj - L;
+  return CGAL::sign(Dk * (l_il * l_lj) + Dl * (l_ki * l_jk));
+}
+
+/// The five lengths as intervals for the filter. The predicates are
+/// homogeneous polynomials (degree ≤ 4), so lengths of extreme magnitude are
+/// multiplied by a power of two bringing the largest near 1: otherwise their
+/// powers overflow or underflow and the filter could not decide. The products
+/// are taken in interval arithmetic, so they enclose the scaled lengths even
+/// if a small one underflows. Call under `Protect_FPU_rounding<true>`.
+struct Length_intervals {
+  Length_interval l_ij, l_jk, l_ki, l_il, l_lj;
+  Length_intervals(double ij, double jk, double ki, double il, double lj)
+      : l_ij(ij), l_jk(jk), l_ki(ki), l_il(il), l_lj(lj) {
+    const double m = (std::max)({ij, jk, ki, il, lj});
+    if (m > 0x1p+200 || m < 0x1p-200) {
+      int e = 0;
+      std::frexp(m, &e);
+      const Length_interval s(std::ldexp(1.0, (std::min)((std::max)(-e, -1000), 1000)));
+      l_ij = l_ij * s;
+      l_jk = l_jk * s;
+      l_ki = l_ki * s;
+      l_il = l_il * s;
+      l_lj = l_lj * s;
+    }
+  }
+};
+
+/// Interval stage of `is_strictly_convex_diamond()` (both triangles already
+/// known to be valid); indeterminate when the exact stage is needed.
+inline Uncertain<bool> convex_at_i_and_j_filter(double l_ij, double l_jk, double l_ki, double l_il,
+                                                double l_lj) {
+  Protect_FPU_rounding<true> protect;
+  const Length_intervals I(l_ij, l_jk, l_ki, l_il, l_lj);
+  return convex_at_i_and_j(I.l_ij, I.l_jk, I.l_ki, I.l_il, I.l_lj);
+}
+
+/// Interval stage of `delaunay_sign()` (both triangles already known to be valid).
+inline Uncertain<CGAL::Sign> delaunay_sign_filter(double l_ij, double l_jk, double l_ki,
+                                                  double l_il, double l_lj) {
+  Protect_FPU_rounding<true> protect;
+  const Length_intervals I(l_ij, l_jk, l_ki, l_il, l_lj);
+  return delaunay_sign_of(I.l_ij, I.l_jk, I.l_ki, I.l_il, I.l_lj);
+}
+
+/// Exact stage, on `Exact_length_nt`.
+inline bool convex_at_i_and_j_exact(double l_ij, double l_jk, double l_ki, double l_il,
+                                    double l_lj) {
+  typedef Exact_length_nt ET;
+  return convex_at_i_and_j(ET(l_ij), ET(l_jk), ET(l_ki), ET(l_il), ET(l_lj));
+}
+
+inline CGAL::Sign delaunay_sign_exact(double l_ij, double l_jk, double l_ki, double l_il,
+                                      double l_lj) {
+  typedef Exact_length_nt ET;
+  return delaunay_sign_of(ET(l_ij), ET(l_jk), ET(l_ki), ET(l_il), ET(l_lj));
+}
+
+} // namespace internal
+
+/// Whether `a`, `b`, `c` are the side lengths of a non-degenerate triangle:
+/// all finite and positive and the strict triangle inequalities
+/// `a < b + c`, `b < c + a`, `c < a + b` hold. Exact for the given doubles
+/// (assumes the default round-to-nearest mode); never fails on any input
+/// (NaN, infinities, negative values give `false`).
+inline bool is_valid_triangle(double a, double b, double c) {
+  if (!(a > 0 && b > 0 && c > 0)) return false; // also rejects NaN
+  if (!(std::isfinite(a) && std::isfinite(b) && std::isfinite(c))) return false;
+  return internal::less_than_sum(a, b, c) && internal::less_than_sum(b, c, a) &&
+         internal::less_than_sum(c, a, b);
+}
+
+/// Whether the diamond of the edge ij, made of the triangles (i, j, k) and
+/// (j, i, l), is strictly convex: both triangles are valid
+/// (`is_valid_triangle()`) and the angle sums of the quadrilateral
+/// (i, l, j, k) at i and at j are strictly below π, so that the edge can be
+/// flipped to kl. Arguments are the lengths |ij|, |jk|, |ki|, |il|, |lj|.
+/// Exact for the given doubles; non-finite or non-positive lengths give `false`.
+inline bool is_strictly_convex_diamond(double l_ij, double l_jk, double l_ki, double l_il,
+                                       double l_lj) {
+  if (!is_valid_triangle(l_ij, l_jk, l_ki) || !is_valid_triangle(l_ij, l_lj, l_il)) return false;
+  const Uncertain<bool> r = internal::convex_at_i_and_j_filter(l_ij, l_jk, l_ki, l_il, l_lj);
+  if (is_certain(r)) return get_certain(r);
+  return internal::convex_at_i_and_j_exact(l_ij, l_jk, l_ki, l_il, l_lj);
+}
+
+/// Sign of cot α + cot β, where α is the angle at k in the triangle (i, j, k)
+/// and β the angle at l in (j, i, l); arguments as for
+/// `is_strictly_convex_diamond()`. `CGAL::ZERO` means that the four vertices
+/// are cocircular (α + β = π), `CGAL::NEGATIVE` that the edge ij is not
+/// locally Delaunay. Exact for the given doubles.
+///
+/// The angles exist only for valid triangles: if either triangle is not valid
+/// (see `is_valid_triangle()`, which also rejects non-finite lengths), the
+/// function returns `CGAL::ZERO` (such an edge is treated as locally Delaunay
+/// but not strictly so) instead of failing. Callers check validity first.
+inline CGAL::Sign delaunay_sign(double l_ij, double l_jk, double l_ki, double l_il, double l_lj) {
+  if (!is_valid_triangle(l_ij, l_jk, l_ki) || !is_valid_triangle(l_ij, l_lj, l_il))
+    return CGAL::ZERO;
+  const Uncertain<CGAL::Sign> r = internal::delaunay_sign_filter(l_ij, l_jk, l_ki, l_il, l_lj);
+  if (is_certain(r)) return get_certain(r);
+  return internal::delaunay_sign_exact(l_ij, l_jk, l_ki, l_il, l_lj);
+}
+
+/// Whether the edge ij is locally Delaunay (cot α + cot β ≥ 0), exactly;
+/// `delaunay_sign() != CGAL::NEGATIVE`, so also `true` for invalid triangles.
+inline bool is_locally_delaunay(double l_ij, double l_jk, double l_ki, double l_il, double l_lj) {
+  return delaunay_sign(l_ij, l_jk, l_ki, l_il, l_lj) != CGAL::NEGATIVE;
+}
+
+/// Whether the edge ij is strictly locally Delaunay (cot α + cot β > 0),
+/// exactly; `delaunay_sign() == CGAL::POSITIVE`, so `false` for invalid triangles.
+inline bool is_strictly_locally_delaunay(double l_ij, double l_jk, double l_ki, double l_il,
+                                         double l_lj) {
+  return delaunay_sign(l_ij, l_jk, l_ki, l_il, l_lj) == CGAL::POSITIVE;
+}
+
+/// Whether the planar quadrilateral with corners (ui, ul, uj, uk) in this
+/// order is strictly convex and counterclockwise, i.e. the triangles
+/// (i, l, j), (l, j, k), (j, k, i) and (k, i, l) are all positively oriented:
+/// in the UV domain the diamond of the edge ij (triangles (i, j, k), (j, i, l))
+/// can then be flipped to kl with both new triangles positively oriented.
+/// Uses `Kernel::Orientation_2`, exact for `CGAL::Epick` on double coordinates.
+/// Non-finite double coordinates give `false`.
+template <class Point_2, class Kernel = typename CGAL::Kernel_traits<Point_2>::Kernel>
+bool is_strictly_convex_uv_quad(const Point_2& ui, const Point_2& uj, const Point_2& uk,
+                                const Point_2& ul, const Kernel& kernel = Kernel()) {
+  typedef typename Kernel::FT FT;
+  if constexpr (std::is_floating_point<FT>::value) {
+    for (const Point_2* p : {&ui, &uj, &uk, &ul})
+      if (!(std::isfinite(p->x()) && std::isfinite(p->y()))) return false;
+  }
+  const typename Kernel::Orientation_2 orientation = kernel.orientation_2_object();
+  return orientation(ui, ul, uj) == CGAL::POSITIVE && orientation(ul, uj, uk) == CGAL::POSITIVE &&
+         orientation(uj, uk, ui) == CGAL::POSITIVE && orientation(uk, ui, ul) == CGAL::POSITIVE;
+}
+
+} // namespace Intrinsic_parameterization
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_PARAMETERIZATION_PREDICATES_H
