@@ -1,0 +1,530 @@
+// Copyright (c) 2026 Intrinsic_parameterization contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Reading an input mesh from a file (OFF, OBJ, PLY, STL) into a
+// CGAL::Surface_mesh, with checks that name the offending element: the file is
+// first read as a polygon soup, the soup is checked (indices, coordinates,
+// edge and vertex manifoldness, orientation), isolated vertices are dropped
+// and polygons triangulated (each with a notice, or refused in strict mode),
+// and the resulting mesh goes through validate_disk_triangle_mesh(). Vertex
+// order is preserved and coincident vertices are never merged: cut seams are
+// stored as duplicated positions and merging them would destroy the disk.
+
+#ifndef CGAL_INTRINSIC_PARAMETERIZATION_IO_READ_MESH_H
+#define CGAL_INTRINSIC_PARAMETERIZATION_IO_READ_MESH_H
+
+#include <CGAL/Intrinsic_parameterization/validate_mesh.h>
+
+#include <CGAL/IO/OFF/File_scanner_OFF.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstddef>
+#include <exception>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_parameterization {
+namespace internal {
+
+// Points are read with plain double arithmetic: a NaN read from a file must
+// reach our finiteness check, not an exact predicate (the STL reader compares
+// points while reading).
+typedef CGAL::Simple_cartesian<double>::Point_3 Soup_point;
+typedef std::vector<std::size_t> Soup_polygon;
+
+inline std::string lower_extension(const std::string& path) {
+  const std::string::size_type dot = path.rfind('.');
+  const std::string::size_type slash = path.find_last_of("/\\");
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return std::string();
+  std::string ext = path.substr(dot + 1);
+  for (char& c : ext)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+inline std::string polygon_to_string(std::size_t f, const Soup_polygon& polygon) {
+  std::ostringstream os;
+  os << "face " << f << " (vertices";
+  for (std::size_t i : polygon)
+    os << " " << i;
+  os << ")";
+  return os.str();
+}
+
+// First face that refers to a vertex index >= nv. Hand-written because
+// neither CGAL's soup readers (OFF rejects the file without saying where; OBJ
+// accepts index V+1 and 0) nor PMP name the face.
+inline Validation_result check_face_indices(const std::vector<Soup_polygon>& polygons,
+                                            std::size_t nv) {
+  for (std::size_t f = 0; f < polygons.size(); ++f)
+    for (std::size_t i : polygons[f])
+      if (i >= nv) {
+        std::ostringstream os;
+        os << polygon_to_string(f, polygons[f]) << " refers to vertex " << i
+           << ", but there are only " << nv << " vertices (0-based indices 0 to " << nv - 1 << ")";
+        return make_failure(Validation_code::INVALID_FACE_INDEX, os.str());
+      }
+  return Validation_result();
+}
+
+// CGAL's OFF reader rejected the file: re-scan it with CGAL's own
+// File_scanner_OFF, vertex by vertex and face by face, to say where. The
+// vertex count is lifted after the vertices are read so that out-of-range
+// face indices come through and can be named.
+inline Validation_result diagnose_OFF(const std::string& path) {
+  std::ifstream in(path);
+  CGAL::File_scanner_OFF scanner(in, false);
+  if (in.fail())
+    return make_failure(Validation_code::FILE_UNREADABLE,
+                        "'" + path + "': the OFF header cannot be parsed");
+  const std::size_t nv = scanner.size_of_vertices();
+  const std::size_t nf = scanner.size_of_facets();
+  for (std::size_t i = 0; i < nv; ++i) {
+    double x, y, z, w;
+    scanner.scan_vertex(x, y, z, w);
+    if (scanner.has_normals()) {
+      double nx, ny, nz;
+      scanner.scan_normal(nx, ny, nz);
+    }
+    if (scanner.has_vcolors()) {
+      unsigned char r, g, b;
+      scanner.scan_color(r, g, b);
+    }
+    if (scanner.has_textures()) {
+      double u, v;
+      scanner.scan_texture(u, v);
+    }
+    if (!in.good()) {
+      std::ostringstream os;
+      os << "'" << path << "': vertex " << i << " (of " << nv
+         << ") cannot be read (a missing or non-numeric coordinate, a value beyond the range of "
+            "double, or the file ends early)";
+      return make_failure(Validation_code::FILE_UNREADABLE, os.str());
+    }
+  }
+  scanner.set_vertices((std::numeric_limits<std::size_t>::max)());
+  std::vector<Soup_polygon> polygons; // not sized from the header: it may lie
+  for (std::size_t f = 0; f < nf; ++f) {
+    polygons.emplace_back();
+    std::size_t n = std::size_t(-1);
+    scanner.scan_facet(n, f);
+    bool bad = (!in.eof() && !in.good()) || n == std::size_t(-1);
+    for (std::size_t j = 0; !bad && j < n; ++j) {
+      std::size_t id = 0;
+      scanner.scan_facet_vertex_index(id, j + 1, f);
+      bad = !in;
+      polygons.back().push_back(id);
+    }
+    if (bad) {
+      std::ostringstream os;
+      os << "'" << path << "': face " << f << " (of " << nf
+         << ") cannot be read (fewer vertex indices than announced, a negative index, or the "
+            "file ends early)";
+      return make_failure(Validation_code::FILE_UNREADABLE, os.str());
+    }
+    if (scanner.has_fcolors()) {
+      unsigned char r, g, b;
+      scanner.scan_color(r, g, b);
+    }
+  }
+  Validation_result r = check_face_indices(polygons, nv);
+  if (!r.ok()) return r;
+  return make_failure(Validation_code::FILE_UNREADABLE,
+                      "'" + path + "': CGAL::IO::read_OFF() cannot parse the file");
+}
+
+// One use of an undirected edge {a, b} (a < b) by the corner `corner` of
+// polygon `face`, traversed from a to b iff `forward`.
+struct Soup_edge_use {
+  std::size_t a, b, face, corner;
+  bool forward;
+  bool operator<(const Soup_edge_use& o) const {
+    return std::tie(a, b, face, corner) < std::tie(o.a, o.b, o.face, o.corner);
+  }
+};
+
+// Checks of a polygon soup whose indices are in range: polygons with fewer
+// than 3 or repeated vertices, non-finite points, non-manifold edges,
+// inconsistent orientation, non-manifold vertices. Hand-written because
+// PMP::is_polygon_soup_a_polygon_mesh() answers yes/no without naming the
+// element. When several elements fail, the one met first in face order is
+// named.
+template <class Point>
+Validation_result check_polygon_soup(const std::vector<Point>& points,
+                                     const std::vector<Soup_polygon>& polygons) {
+  const std::size_t nv = points.size();
+  const std::size_t nf = polygons.size();
+
+  Soup_polygon sorted;
+  for (std::size_t f = 0; f < nf; ++f) {
+    const Soup_polygon& p = polygons[f];
+    if (p.size() < 3) {
+      std::ostringstream os;
+      os << polygon_to_string(f, p) << " has " << p.size() << " vertices; a face needs at least 3";
+      return make_failure(Validation_code::DEGENERATE_FACE, os.str());
+    }
+    sorted.assign(p.begin(), p.end());
+    std::sort(sorted.begin(), sorted.end());
+    auto dup = std::adjacent_find(sorted.begin(), sorted.end());
+    if (dup != sorted.end()) {
+      std::ostringstream os;
+      os << polygon_to_string(f, p) << " uses vertex " << *dup << " more than once";
+      return make_failure(Validation_code::DEGENERATE_FACE, os.str());
+    }
+  }
+
+  for (std::size_t i = 0; i < nv; ++i)
+    if (!is_finite_point(points[i])) {
+      std::ostringstream os;
+      os << "vertex " << i << " has a non-finite coordinate " << point_to_string(points[i]);
+      return make_failure(Validation_code::NON_FINITE_COORDINATE, os.str());
+    }
+
+  // All edge uses, grouped by undirected edge (a sorted vector: faster and
+  // more predictable than a hash map on large soups).
+  std::vector<Soup_edge_use> uses;
+  for (std::size_t f = 0; f < nf; ++f) {
+    const Soup_polygon& p = polygons[f];
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const std::size_t i = p[k], j = p[(k + 1) % p.size()];
+      uses.push_back(Soup_edge_use{(std::min)(i, j), (std::max)(i, j), f, k, i < j});
+    }
+  }
+  std::sort(uses.begin(), uses.end());
+  auto group_end = [&](std::size_t g) {
+    std::size_t e = g + 1;
+    while (e < uses.size() && uses[e].a == uses[g].a && uses[e].b == uses[g].b)
+      ++e;
+    return e;
+  };
+  // the group of `uses` first met in face order among those failing `bad`
+  auto first_bad_group = [&](auto bad) {
+    std::size_t best = uses.size();
+    for (std::size_t g = 0, e; g < uses.size(); g = e) {
+      e = group_end(g);
+      if (!bad(g, e)) continue;
+      if (best == uses.size() ||
+          std::tie(uses[g].face, uses[g].corner) < std::tie(uses[best].face, uses[best].corner))
+        best = g;
+    }
+    return best;
+  };
+
+  const std::size_t nm = first_bad_group([](std::size_t g, std::size_t e) { return e - g > 2; });
+  if (nm != uses.size()) {
+    const std::size_t e = group_end(nm);
+    std::ostringstream os;
+    os << "edge (" << uses[nm].a << "," << uses[nm].b << ") is shared by " << e - nm << " faces (";
+    for (std::size_t u = nm; u < e && u < nm + 10; ++u)
+      os << (u > nm ? " " : "") << uses[u].face;
+    os << (e - nm > 10 ? " ..." : "") << "); an edge may have at most 2";
+    return make_failure(Validation_code::NON_MANIFOLD_EDGE, os.str());
+  }
+
+  const std::size_t io = first_bad_group([&](std::size_t g, std::size_t e) {
+    return e - g == 2 && uses[g].forward == uses[g + 1].forward;
+  });
+  if (io != uses.size()) {
+    const Soup_edge_use& u = uses[io];
+    std::ostringstream os;
+    os << "edge (" << u.a << "," << u.b << ") is traversed in the same direction ("
+       << (u.forward ? u.a : u.b) << " to " << (u.forward ? u.b : u.a) << ") by faces " << u.face
+       << " and " << uses[io + 1].face
+       << ": the faces are not consistently oriented (Polygon_mesh_processing::"
+          "orient_polygon_soup() can reorient an orientable soup)";
+    return make_failure(Validation_code::INCONSISTENT_ORIENTATION, os.str());
+  }
+
+  // the other face on the edge {i, j}, or nf if it is a border edge
+  auto other_face = [&](std::size_t i, std::size_t j, std::size_t f) {
+    Soup_edge_use key{(std::min)(i, j), (std::max)(i, j), 0, 0, false};
+    const std::size_t g =
+        static_cast<std::size_t>(std::lower_bound(uses.begin(), uses.end(), key) - uses.begin());
+    if (group_end(g) - g != 2) return nf;
+    return uses[g].face == f ? uses[g + 1].face : uses[g].face;
+  };
+
+  // Vertex manifoldness: the faces around each vertex, joined across the
+  // edges they share at that vertex, must form one fan.
+  std::vector<std::size_t> offset(nv + 1, 0);
+  for (const Soup_polygon& p : polygons)
+    for (std::size_t i : p)
+      ++offset[i + 1];
+  std::partial_sum(offset.begin(), offset.end(), offset.begin());
+  std::vector<std::size_t> incident(offset[nv]);
+  {
+    std::vector<std::size_t> fill(offset.begin(), offset.end() - 1);
+    for (std::size_t f = 0; f < nf; ++f)
+      for (std::size_t i : polygons[f])
+        incident[fill[i]++] = f; // sorted by face index
+  }
+  std::vector<std::size_t> parent;
+  for (std::size_t v = 0; v < nv; ++v) {
+    const std::size_t* first = incident.data() + offset[v];
+    const std::size_t n = offset[v + 1] - offset[v];
+    if (n < 2) continue;
+    parent.resize(n);
+    std::iota(parent.begin(), parent.end(), std::size_t(0));
+    auto find = [&](std::size_t x) {
+      while (parent[x] != x)
+        x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    std::size_t fans = n;
+    for (std::size_t a = 0; a < n; ++a) {
+      const Soup_polygon& p = polygons[first[a]];
+      const std::size_t k = static_cast<std::size_t>(std::find(p.begin(), p.end(), v) - p.begin());
+      const std::size_t g = other_face(v, p[(k + 1) % p.size()], first[a]);
+      if (g == nf) continue;
+      const std::size_t b = static_cast<std::size_t>(std::lower_bound(first, first + n, g) - first);
+      const std::size_t ra = find(a), rb = find(b);
+      if (ra != rb) {
+        parent[ra] = rb;
+        --fans;
+      }
+    }
+    if (fans > 1) {
+      std::map<std::size_t, std::vector<std::size_t>> by_root;
+      for (std::size_t a = 0; a < n; ++a)
+        by_root[find(a)].push_back(first[a]);
+      std::ostringstream os;
+      os << "vertex " << v << " is non-manifold: its " << n << " incident faces form " << fans
+         << " separate fans (";
+      std::size_t shown = 0;
+      for (const auto& fan : by_root) {
+        if (shown++ == 3) {
+          os << " | ...";
+          break;
+        }
+        os << (shown > 1 ? " | faces" : "faces");
+        for (std::size_t i = 0; i < fan.second.size() && i < 6; ++i)
+          os << " " << fan.second[i];
+        if (fan.second.size() > 6) os << " ...";
+      }
+      os << ")";
+      return make_failure(Validation_code::NON_MANIFOLD_VERTEX, os.str());
+    }
+  }
+  return Validation_result();
+}
+
+} // namespace internal
+
+/// Reads the mesh in the file `path` into `mesh` and checks that it is a
+/// valid input for intrinsic parameterization.
+///
+/// The format is chosen by the extension (`.off`, `.obj`, `.ply`, `.stl`,
+/// case-insensitive) and the file is read with
+/// `CGAL::IO::read_polygon_soup()`. Before a mesh is built, the soup is
+/// checked and the first problem is returned with a message naming the
+/// element (0-based vertex and face indices in file order):
+/// `FILE_UNREADABLE` (cannot open, unsupported extension, parse error; for
+/// OFF the message names the vertex or face that cannot be read),
+/// `EMPTY_MESH`, `INVALID_FACE_INDEX`, `DEGENERATE_FACE` (a face with fewer
+/// than three or repeated vertices), `NON_FINITE_COORDINATE`,
+/// `NON_MANIFOLD_EDGE` (more than two faces on an edge),
+/// `INCONSISTENT_ORIENTATION` (two faces traverse an edge in the same
+/// direction), `NON_MANIFOLD_VERTEX` (the faces around a vertex form several
+/// fans). Then:
+/// - vertices used by no face are dropped, with a notice saying which (the
+///   other vertices keep their order; the ones after a dropped index move
+///   down); with `options.strict` this is an `ISOLATED_VERTEX` error instead;
+/// - the soup becomes a mesh with
+///   `Polygon_mesh_processing::polygon_soup_to_polygon_mesh()`: vertex `i`
+///   and face `f` of the soup are vertex `i` and face `f` of `mesh`;
+/// - non-triangle faces are triangulated with
+///   `Polygon_mesh_processing::triangulate_faces()`, with a notice (face
+///   indices in later messages then refer to the triangulated mesh); with
+///   `options.strict` this is a `NON_TRIANGLE_FACE` error instead;
+/// - the mesh goes through `validate_disk_triangle_mesh()` with `options`
+///   (components, boundary loops, genus, zero-length edges, degenerate faces).
+///
+/// Vertices at identical positions are kept distinct (cut seams). STL stores
+/// no connectivity, so CGAL's STL reader joins triangle corners with identical
+/// coordinates; no other format merges anything.
+///
+/// `mesh` is cleared first (`Surface_mesh::clear()`, which also removes
+/// user property maps). On failure before the mesh is built, `mesh` is left
+/// empty; if the final validation fails, `mesh` holds the built mesh so that
+/// the named elements can be inspected. Nothing is printed.
+///
+/// \tparam Point_3 the point type of the mesh, e.g.
+///         `CGAL::Exact_predicates_inexact_constructions_kernel::Point_3`;
+///         coordinates are read as `double` and then converted.
+template <class Point_3>
+Validation_result read_disk_mesh(const std::string& path, CGAL::Surface_mesh<Point_3>& mesh,
+                                 const Validation_options& options = {}) {
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  using internal::make_failure;
+  using internal::Soup_point;
+  using internal::Soup_polygon;
+
+  mesh.clear();
+
+  const std::string ext = internal::lower_extension(path);
+  if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
+    return make_failure(Validation_code::FILE_UNREADABLE,
+                        "'" + path + "': unsupported file extension '" + ext +
+                            "' (supported: off, obj, ply, stl)");
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) return make_failure(Validation_code::FILE_UNREADABLE, "cannot open '" + path + "'");
+    if (probe.peek() == std::ifstream::traits_type::eof())
+      return make_failure(Validation_code::EMPTY_MESH, "'" + path + "' is empty (0 bytes)");
+  }
+
+  std::vector<Soup_point> soup_points;
+  std::vector<Soup_polygon> polygons;
+  bool read_ok = false;
+  std::string thrown; // a reader that throws on malformed input still has a bad file
+  try {
+    read_ok =
+        CGAL::IO::read_polygon_soup(path, soup_points, polygons, CGAL::parameters::verbose(false));
+  } catch (const std::exception& e) {
+    thrown = std::string(" (the reader threw: ") + e.what() + ")";
+  } catch (...) {
+    thrown = " (the reader threw)";
+  }
+  if (!read_ok) {
+    if (ext == "off") {
+      // the diagnosis may meet what made the reader throw (e.g. std::bad_alloc)
+      try {
+        return internal::diagnose_OFF(path);
+      } catch (...) {
+        return make_failure(Validation_code::FILE_UNREADABLE,
+                            "'" + path + "': CGAL::IO::read_OFF() cannot parse the file");
+      }
+    }
+    std::ostringstream os;
+    os << "'" << path << "': CGAL::IO::read_polygon_soup() cannot parse the file as "
+       << (ext == "obj"   ? "OBJ"
+           : ext == "ply" ? "PLY"
+                          : "STL")
+       << (ext == "obj" ? " (a syntax error, or no vertex or no face)" : "") << thrown;
+    return make_failure(Validation_code::FILE_UNREADABLE, os.str());
+  }
+  if (soup_points.empty() || polygons.empty()) {
+    std::ostringstream os;
+    os << "'" << path << "' has " << soup_points.size() << " vertices and " << polygons.size()
+       << " faces";
+    return make_failure(Validation_code::EMPTY_MESH, os.str());
+  }
+
+  Validation_result r = internal::check_face_indices(polygons, soup_points.size());
+  if (!r.ok()) return r;
+  r = internal::check_polygon_soup(soup_points, polygons);
+  if (!r.ok()) return r;
+
+  std::vector<std::string> notices;
+
+  // Isolated vertices: drop them (order-preserving) or refuse.
+  std::vector<bool> used(soup_points.size(), false);
+  for (const Soup_polygon& p : polygons)
+    for (std::size_t i : p)
+      used[i] = true;
+  std::vector<std::size_t> dropped;
+  for (std::size_t i = 0; i < used.size(); ++i)
+    if (!used[i]) dropped.push_back(i);
+  if (!dropped.empty()) {
+    std::ostringstream os;
+    os << dropped.size() << " isolated vertex(es) (used by no face), index(es)";
+    for (std::size_t k = 0; k < dropped.size() && k < 10; ++k)
+      os << " " << dropped[k];
+    if (dropped.size() > 10) os << " ...";
+    if (options.strict)
+      return make_failure(Validation_code::ISOLATED_VERTEX,
+                          "vertex " + std::to_string(dropped.front()) +
+                              " is not used by any face; " + os.str());
+    os << " dropped; file vertex i is now vertex i - (number of dropped indices below i)";
+    notices.push_back("dropped " + os.str());
+  }
+
+  // Non-triangle faces: triangulate after building, or refuse.
+  std::size_t non_triangles = 0;
+  std::map<std::size_t, std::size_t> by_degree;
+  std::size_t first_polygon = 0;
+  for (std::size_t f = 0; f < polygons.size(); ++f)
+    if (polygons[f].size() != 3) {
+      if (non_triangles++ == 0) first_polygon = f;
+      ++by_degree[polygons[f].size()];
+    }
+  if (non_triangles > 0 && options.strict) {
+    std::ostringstream os;
+    os << internal::polygon_to_string(first_polygon, polygons[first_polygon]) << " has "
+       << polygons[first_polygon].size() << " vertices; " << non_triangles
+       << " non-triangle face(s) (strict mode does not triangulate)";
+    return make_failure(Validation_code::NON_TRIANGLE_FACE, os.str());
+  }
+
+  // Compact the soup (identity if nothing was dropped) and convert the points.
+  std::vector<std::size_t> new_index(soup_points.size());
+  std::vector<Point_3> points;
+  points.reserve(soup_points.size() - dropped.size());
+  for (std::size_t i = 0; i < soup_points.size(); ++i) {
+    new_index[i] = points.size();
+    if (used[i]) {
+      const Soup_point& p = soup_points[i];
+      points.push_back(Point_3(p.x(), p.y(), p.z()));
+    }
+  }
+  if (!dropped.empty())
+    for (Soup_polygon& p : polygons)
+      for (std::size_t& i : p)
+        i = new_index[i];
+
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  // The soup checks above imply PMP::is_polygon_soup_a_polygon_mesh() (the
+  // precondition of polygon_soup_to_polygon_mesh(), checked by CGAL in debug
+  // builds); this cheap guard catches a disagreement in release builds.
+  if (num_faces(mesh) != polygons.size() || num_vertices(mesh) != points.size()) {
+    std::ostringstream os;
+    os << "'" << path << "': Polygon_mesh_processing::polygon_soup_to_polygon_mesh() built "
+       << num_faces(mesh) << " of " << polygons.size() << " faces";
+    mesh.clear();
+    return make_failure(Validation_code::NON_MANIFOLD_VERTEX, os.str(), notices);
+  }
+
+  if (non_triangles > 0) {
+    const std::size_t before = static_cast<std::size_t>(num_faces(mesh));
+    if (!PMP::triangulate_faces(mesh)) {
+      std::ostringstream os;
+      os << internal::polygon_to_string(first_polygon, polygons[first_polygon])
+         << ": Polygon_mesh_processing::triangulate_faces() failed on a non-triangle face";
+      return make_failure(Validation_code::NON_TRIANGLE_FACE, os.str(), notices);
+    }
+    std::ostringstream os;
+    os << "triangulated " << non_triangles << " non-triangle face(s) (";
+    bool first = true;
+    for (const auto& d : by_degree) {
+      os << (first ? "" : ", ") << d.second << " with " << d.first << " vertices";
+      first = false;
+    }
+    os << "): " << before << " faces became " << num_faces(mesh)
+       << "; face indices in later messages refer to the triangulated mesh";
+    notices.push_back(os.str());
+  }
+
+  Validation_result result =
+      validate_disk_triangle_mesh(mesh, get(CGAL::vertex_point, mesh), options);
+  result.notices.insert(result.notices.begin(), notices.begin(), notices.end());
+  return result;
+}
+
+} // namespace Intrinsic_parameterization
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_PARAMETERIZATION_IO_READ_MESH_H
