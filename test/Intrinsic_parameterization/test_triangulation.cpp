@@ -6,6 +6,8 @@
 #include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_parameterization/planar_intrinsic_Delaunay.h>
 
+#include "test_support.h"
+
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
@@ -29,22 +31,15 @@ typedef CGAL::Epick K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef IP::Intrinsic_triangulation<> Tr;
 
+using ip_test::check_simple_planar;
+using ip_test::load;
+using ip_test::repo_mesh;
+
 namespace {
 
 const std::vector<std::string> kRepoMeshes = {
     "cgal_nefertiti", "instyx_cathead",        "optcuts_cat", "instyx_hemisphere_small",
     "libigl_grid",    "cgal_alstom_test4_cc0", "cgal_patch-20"};
-
-std::string repo_mesh(const std::string& name) {
-  return std::string(IP_TEST_DATA) + "/meshes/" + name + ".off";
-}
-
-template <class M>
-M load(const std::string& path) {
-  M m;
-  BOOST_TEST_REQUIRE(CGAL::IO::read_polygon_mesh(path, m), "cannot read " << path);
-  return m;
-}
 
 double mesh_area(const Mesh& m) {
   double a = 0;
@@ -54,29 +49,6 @@ double mesh_area(const Mesh& m) {
         m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h))))));
   }
   return a;
-}
-
-// Simple, planar triangulation of a disk: valid halfedge structure, no
-// self-loop, no duplicate edge, interior degree >= 3, boundary degree >= 2.
-void check_simple_planar(const Tr& tr) {
-  const auto& m = tr.mesh();
-  BOOST_TEST_REQUIRE(CGAL::is_valid_polygon_mesh(m));
-  BOOST_TEST_REQUIRE(CGAL::is_triangle_mesh(m));
-  std::set<std::pair<std::size_t, std::size_t>> seen;
-  for (auto e : m.edges()) {
-    auto h = m.halfedge(e);
-    std::size_t a = m.source(h).idx(), b = m.target(h).idx();
-    BOOST_TEST_REQUIRE(a != b, "self-loop at vertex " << a);
-    if (a > b) std::swap(a, b);
-    BOOST_TEST_REQUIRE(seen.insert({a, b}).second, "duplicate edge " << a << "-" << b);
-  }
-  for (auto v : m.vertices()) {
-    const std::size_t deg = m.degree(v);
-    BOOST_TEST_REQUIRE(deg == tr.degree(v));
-    BOOST_TEST_REQUIRE(deg >= (tr.is_border(v) ? 2u : 3u), "vertex " << v.idx() << " degree " << deg);
-  }
-  IP::Intrinsic_triangulation<>::face_descriptor bad;
-  BOOST_TEST_REQUIRE(tr.has_valid_triangles(&bad), "invalid triangle " << bad.idx());
 }
 
 // Area is ill-conditioned in the lengths for a triangle with an angle near pi:
@@ -227,7 +199,7 @@ BOOST_AUTO_TEST_CASE(random_flip_sequences_keep_the_triangulation_simple) {
     const double area0 = tr.total_area();
     std::uniform_int_distribution<std::size_t> pick(0, tr.number_of_edges() - 1);
     std::size_t done = 0, needles = 0;
-    std::size_t refused[6] = {0, 0, 0, 0, 0, 0};
+    std::size_t refused[7] = {0, 0, 0, 0, 0, 0, 0};
     for (int it = 0; it < 20000; ++it) {
       const Tr::edge_descriptor e(pick(rng));
       if (!tr.is_border(e) && tr.check_flip(e) == IP::Flip_status::OK && creates_needle(tr, e)) {
@@ -245,7 +217,7 @@ BOOST_AUTO_TEST_CASE(random_flip_sequences_keep_the_triangulation_simple) {
     BOOST_TEST(done > 100u);
     BOOST_TEST_MESSAGE(name << ": " << done << " random flips; refused boundary " << refused[1]
                             << ", not convex " << refused[2] << ", edge exists " << refused[4]
-                            << ", degree " << refused[5] << "; skipped " << needles
+                            << ", degree " << refused[5] << ", degenerate " << refused[6] << "; skipped " << needles
                             << " that would create a needle");
     check_simple_planar(tr);
     BOOST_TEST(std::abs(tr.total_area() - area0) <= 1e-10 * area0);

@@ -45,7 +45,9 @@ enum class Flip_status {
   NOT_CONVEX,           ///< the intrinsic diamond is not strictly convex (decided exactly)
   SAME_OPPOSITE_VERTEX, ///< both opposite vertices are the same vertex (k == l)
   EDGE_EXISTS,          ///< the new edge kl is already an edge: the graph would not stay simple
-  DEGREE_TOO_LOW        ///< an endpoint would drop below degree 3 (interior) or 2 (boundary)
+  DEGREE_TOO_LOW,       ///< an endpoint would drop below degree 3 (interior) or 2 (boundary)
+  DEGENERATE_RESULT     ///< convex, but so close to flat at k or l that the rounded new
+                        ///< length gives a triangle violating the strict triangle inequality
 };
 
 /// A message for each `Flip_status`, in enum order.
@@ -55,7 +57,8 @@ inline const char* flip_status_message(Flip_status s) {
       "intrinsic diamond is not strictly convex",
       "both opposite vertices are the same vertex",
       "the flipped edge already exists (triangulation would not stay simple)",
-      "an endpoint would drop below its minimal degree"};
+      "an endpoint would drop below its minimal degree",
+      "the flipped triangles would be degenerate after rounding the new length"};
   return msg[static_cast<int>(s)];
 }
 
@@ -237,7 +240,9 @@ public:
   /// Whether `e` may be flipped so that the triangulation stays a simple,
   /// planar triangulation of the same disk: interior edge, exact strict
   /// intrinsic convexity, `k != l`, `kl` not already an edge, interior
-  /// endpoints keep degree ≥ 3 and boundary endpoints ≥ 2. Nothing changes.
+  /// endpoints keep degree ≥ 3 and boundary endpoints ≥ 2, and both new
+  /// triangles, with the new length as it will be stored, satisfy the strict
+  /// triangle inequality (exactly). Nothing changes.
   Flip_status check_flip(edge_descriptor e) const {
     if (m_mesh.is_border(e)) return Flip_status::BOUNDARY_EDGE;
     return check_flip(diamond(e));
@@ -249,6 +254,9 @@ public:
     if (degree(d.i) <= (is_border(d.i) ? 2u : 3u) || degree(d.j) <= (is_border(d.j) ? 2u : 3u))
       return Flip_status::DEGREE_TOO_LOW;
     if (are_adjacent(d.k, d.l)) return Flip_status::EDGE_EXISTS;
+    const double n = flipped_length(d);
+    if (!is_valid_triangle(n, d.l_lj, d.l_jk) || !is_valid_triangle(n, d.l_ki, d.l_il))
+      return Flip_status::DEGENERATE_RESULT;
     return Flip_status::OK;
   }
 

@@ -73,6 +73,7 @@ struct Flip_pass_statistics {
   std::size_t rejected_uv_not_convex = 0; ///< UV quadrilateral not strictly convex
   std::size_t rejected_not_simple = 0; ///< new edge exists already / same opposite vertex
   std::size_t rejected_degree = 0;     ///< a vertex would drop below its minimal degree
+  std::size_t rejected_degenerate = 0; ///< the rounded new length would give a degenerate triangle
   std::size_t rejected_no_decrease = 0; ///< admissible, but ΔE ≥ −tau·|E_diamond|
   double energy_change = 0;            ///< Σ ΔE of the accepted flips (raw energy units)
   bool hit_flip_limit = false;
@@ -162,6 +163,9 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
       return false;
     case Flip_status::DEGREE_TOO_LOW:
       ++st.rejected_degree;
+      return false;
+    case Flip_status::DEGENERATE_RESULT:
+      ++st.rejected_degenerate;
       return false;
     case Flip_status::BOUNDARY_EDGE:
       return false;

@@ -1,0 +1,185 @@
+// Tests of the flip pass and of Algorithm 1 (alternating minimization):
+// monotone energy, no inverted triangle created, simple planar triangulation,
+// Delaunay characterization for the quadratic energies, determinism, and a
+// real improvement over the positions-only baseline.
+#define BOOST_TEST_MODULE test_alternation
+#include <boost/test/unit_test.hpp>
+
+#include <CGAL/Intrinsic_parameterization/Alternating_minimization.h>
+#include <CGAL/Intrinsic_parameterization/energies/ARAP_energy.h>
+#include <CGAL/Intrinsic_parameterization/energies/Conformal_energy.h>
+#include <CGAL/Intrinsic_parameterization/energies/Harmonic_energy.h>
+#include <CGAL/Intrinsic_parameterization/energies/Symmetric_Dirichlet_energy.h>
+#include <CGAL/Intrinsic_parameterization/flip_pass.h>
+#include <CGAL/Intrinsic_parameterization/parameterize.h>
+
+#include "test_support.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace IP = CGAL::Intrinsic_parameterization;
+using ip_test::Mesh;
+using ip_test::Tr;
+
+namespace {
+
+const std::vector<std::string> kMeshes = {"cgal_nefertiti", "instyx_cathead", "optcuts_cat",
+                                          "instyx_hemisphere_small", "cgal_patch-20"};
+
+// Relative slack for "did not increase": the records are sums of ~1e3 terms.
+bool not_above(double a, double b) { return a <= b + 1e-10 * std::abs(b); }
+
+template <class Energy>
+void check_records_monotone(const IP::Parameterization_result<>& r, const std::string& what) {
+  const auto& it = r.alternation.iterations;
+  BOOST_TEST_REQUIRE(!it.empty());
+  for (std::size_t k = 0; k < it.size(); ++k) {
+    BOOST_TEST(not_above(it[k].energy_after_flips, it[k].energy_after_positions),
+               what << " outer " << k << ": flips raised the energy " << it[k].energy_after_positions
+                    << " -> " << it[k].energy_after_flips);
+    if (k > 0)
+      BOOST_TEST(not_above(it[k].energy_after_positions, it[k - 1].energy_after_flips),
+                 what << " outer " << k << ": positions raised the energy "
+                      << it[k - 1].energy_after_flips << " -> " << it[k].energy_after_positions);
+  }
+}
+
+template <class Energy>
+IP::Parameterization_result<> run(const Mesh& mesh, bool flips, IP::Parameterization_options opt = {}) {
+  opt.set_flips(flips);
+  Mesh::Property_map<Mesh::Vertex_index, CGAL::Epick::Point_2> uvm;
+  Mesh copy = mesh;
+  uvm = copy.add_property_map<Mesh::Vertex_index, CGAL::Epick::Point_2>("v:uv").first;
+  return IP::parameterize(copy, Energy(), uvm, opt);
+}
+
+// Checks one energy on every mesh: monotone records, planar simple result,
+// no inverted triangle created by flips, and energy <= baseline.
+template <class Energy>
+void check_energy() {
+  std::size_t improved = 0;
+  for (const std::string& name : kMeshes) {
+    const Mesh mesh = ip_test::load(ip_test::repo_mesh(name));
+    const IP::Parameterization_result<> base = run<Energy>(mesh, false);
+    BOOST_TEST_REQUIRE(base.ok(), name << " baseline: " << base.message);
+    const IP::Parameterization_result<> alt = run<Energy>(mesh, true);
+    BOOST_TEST_REQUIRE(alt.ok(), name << ": " << alt.message);
+    check_records_monotone<Energy>(alt, name);
+    ip_test::check_simple_planar(*alt.triangulation);
+    BOOST_TEST(alt.inverted_triangles <= base.inverted_triangles,
+               name << ": " << alt.inverted_triangles << " inverted vs " << base.inverted_triangles);
+    if (Energy::is_barrier) BOOST_TEST(alt.inverted_triangles == 0u);
+    const double rel = alt.energy / base.energy;
+    BOOST_TEST_MESSAGE(Energy::name() << " " << name << ": baseline " << base.energy << " flipped "
+                                      << alt.energy << " relative " << rel << " flips "
+                                      << alt.alternation.total_flips << " outer "
+                                      << alt.alternation.iterations.size());
+    // quadratic energies: global minima per triangulation, so never worse;
+    // the nonlinear ones start from the same point and only descend
+    BOOST_TEST(rel <= 1 + 1e-9, name << ": relative energy " << rel);
+    if (rel < 1 - 1e-6) ++improved;
+  }
+  BOOST_TEST(improved >= kMeshes.size() / 2, Energy::name() << " improved on " << improved);
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(harmonic_alternation) { check_energy<IP::Harmonic_energy>(); }
+BOOST_AUTO_TEST_CASE(conformal_alternation) { check_energy<IP::Conformal_energy>(); }
+BOOST_AUTO_TEST_CASE(arap_alternation) { check_energy<IP::ARAP_energy>(); }
+BOOST_AUTO_TEST_CASE(symmetric_dirichlet_alternation) {
+  check_energy<IP::Symmetric_Dirichlet_energy>();
+}
+
+// Every accepted flip lowers the energy by at least tau relative, keeps the
+// UV orientation count, and for harmonic/conformal is an intrinsic Delaunay flip.
+template <class Energy>
+void check_flip_pass_properties() {
+  for (const std::string& name : kMeshes) {
+    const Mesh mesh = ip_test::load(ip_test::repo_mesh(name));
+    Tr tr(mesh);
+    IP::UV_map uv;
+    const IP::Optimizer_result o = IP::optimize_positions(Energy(), tr, uv);
+    BOOST_TEST_REQUIRE(o.ok(), o.message);
+    const IP::Orientation_count before = IP::count_inverted_triangles(tr, uv);
+    const double e0 = IP::evaluate_energy(Energy(), tr, uv).raw;
+    IP::Flip_pass_options fo;
+    fo.record_flips = true;
+    const IP::Flip_pass_statistics st = IP::flip_pass(tr, uv, Energy(), fo);
+    const double e1 = IP::evaluate_energy(Energy(), tr, uv).raw;
+    const IP::Orientation_count after = IP::count_inverted_triangles(tr, uv);
+    BOOST_TEST(after.inverted == before.inverted);
+    BOOST_TEST(after.degenerate == before.degenerate);
+    BOOST_TEST(st.records.size() == st.flips);
+    for (const IP::Flip_record& f : st.records) {
+      BOOST_TEST(f.delta_energy < 0);
+      if (Energy::is_quadratic)
+        BOOST_TEST(!f.old_edge_was_delaunay, name << ": energy-decreasing flip of Delaunay edge "
+                                                  << f.edge << " (dE=" << f.delta_energy << ")");
+    }
+    // the pass's bookkeeping matches a fresh evaluation
+    BOOST_TEST(std::abs((e1 - e0) - st.energy_change) <= 1e-9 * std::abs(e0));
+    BOOST_TEST(not_above(e1, e0));
+    ip_test::check_simple_planar(tr);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(flip_pass_harmonic) { check_flip_pass_properties<IP::Harmonic_energy>(); }
+BOOST_AUTO_TEST_CASE(flip_pass_conformal) { check_flip_pass_properties<IP::Conformal_energy>(); }
+BOOST_AUTO_TEST_CASE(flip_pass_arap) { check_flip_pass_properties<IP::ARAP_energy>(); }
+BOOST_AUTO_TEST_CASE(flip_pass_symmetric_dirichlet) {
+  check_flip_pass_properties<IP::Symmetric_Dirichlet_energy>();
+}
+
+// Same options, same result, bit for bit, for every order.
+BOOST_AUTO_TEST_CASE(determinism_of_each_order) {
+  const Mesh mesh = ip_test::load(ip_test::repo_mesh("optcuts_cat"));
+  for (IP::Flip_order order : {IP::Flip_order::Queue, IP::Flip_order::Greedy, IP::Flip_order::Random}) {
+    IP::Parameterization_options opt;
+    opt.set_flip_order(order).set_seed(7);
+    const auto a = run<IP::ARAP_energy>(mesh, true, opt);
+    const auto b = run<IP::ARAP_energy>(mesh, true, opt);
+    BOOST_TEST_REQUIRE(a.ok());
+    BOOST_TEST_REQUIRE(b.ok());
+    BOOST_TEST(a.alternation.total_flips == b.alternation.total_flips);
+    BOOST_TEST(a.energy == b.energy);
+    BOOST_TEST_REQUIRE(a.uv.size() == b.uv.size());
+    bool same = true;
+    for (std::size_t i = 0; i < a.uv.size(); ++i) same = same && a.uv[i] == b.uv[i];
+    BOOST_TEST(same);
+    BOOST_TEST_MESSAGE("order " << int(order) << ": energy " << a.energy << " flips "
+                                << a.alternation.total_flips);
+  }
+}
+
+// The Delaunay shortcut for the quadratic energies reaches the same energy
+// as the full alternation from the input triangulation (or lower).
+BOOST_AUTO_TEST_CASE(quadratic_shortcut_matches_full_alternation) {
+  for (const std::string& name : kMeshes) {
+    const Mesh mesh = ip_test::load(ip_test::repo_mesh(name));
+    IP::Parameterization_options full;
+    full.set_initial_triangulation(IP::Initial_triangulation::Input);
+    const auto a = run<IP::Harmonic_energy>(mesh, true, full);
+    const auto b = run<IP::Harmonic_energy>(mesh, true); // shortcut (default)
+    BOOST_TEST_REQUIRE(a.ok());
+    BOOST_TEST_REQUIRE(b.ok());
+    BOOST_TEST_MESSAGE(name << ": harmonic full " << a.energy << " (" << a.alternation.iterations.size()
+                            << " outer) shortcut " << b.energy << " ("
+                            << b.alternation.iterations.size() << " outer)");
+    BOOST_TEST(b.energy <= a.energy * (1 + 1e-6));
+  }
+}
+
+// flip_every: flipping every K inner iterations still ends converged and monotone.
+BOOST_AUTO_TEST_CASE(flip_every_k_iterations) {
+  const Mesh mesh = ip_test::load(ip_test::repo_mesh("instyx_cathead"));
+  IP::Parameterization_options opt;
+  opt.set_flip_every(5);
+  const auto r = run<IP::Symmetric_Dirichlet_energy>(mesh, true, opt);
+  BOOST_TEST_REQUIRE(r.ok(), r.message);
+  check_records_monotone<IP::Symmetric_Dirichlet_energy>(r, "flip_every=5");
+  BOOST_TEST(r.inverted_triangles == 0u);
+  BOOST_TEST(r.alternation.iterations.back().positions_converged);
+}

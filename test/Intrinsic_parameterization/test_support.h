@@ -1,0 +1,61 @@
+// Shared helpers of the test suites: loading the repository meshes and
+// checking that an intrinsic triangulation is a simple planar triangulation.
+#ifndef CGAL_INTRINSIC_PARAMETERIZATION_TEST_SUPPORT_H
+#define CGAL_INTRINSIC_PARAMETERIZATION_TEST_SUPPORT_H
+
+#include <boost/test/unit_test.hpp>
+
+#include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
+
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/io.h>
+
+#include <set>
+#include <string>
+#include <utility>
+
+namespace ip_test {
+
+typedef CGAL::Surface_mesh<CGAL::Epick::Point_3> Mesh;
+typedef CGAL::Intrinsic_parameterization::Intrinsic_triangulation<> Tr;
+
+inline std::string repo_mesh(const std::string& name) {
+  return std::string(IP_TEST_DATA) + "/meshes/" + name + ".off";
+}
+
+template <class M = Mesh>
+M load(const std::string& path) {
+  M m;
+  BOOST_TEST_REQUIRE(CGAL::IO::read_polygon_mesh(path, m), "cannot read " << path);
+  return m;
+}
+
+// Simple, planar triangulation of a disk: valid halfedge structure, no
+// self-loop, no duplicate edge, interior degree >= 3, boundary degree >= 2,
+// every triangle strictly valid.
+inline void check_simple_planar(const Tr& tr) {
+  const auto& m = tr.mesh();
+  BOOST_TEST_REQUIRE(CGAL::is_valid_polygon_mesh(m));
+  BOOST_TEST_REQUIRE(CGAL::is_triangle_mesh(m));
+  std::set<std::pair<std::size_t, std::size_t>> seen;
+  for (auto e : m.edges()) {
+    auto h = m.halfedge(e);
+    std::size_t a = m.source(h).idx(), b = m.target(h).idx();
+    BOOST_TEST_REQUIRE(a != b, "self-loop at vertex " << a);
+    if (a > b) std::swap(a, b);
+    BOOST_TEST_REQUIRE(seen.insert({a, b}).second, "duplicate edge " << a << "-" << b);
+  }
+  for (auto v : m.vertices()) {
+    const std::size_t deg = m.degree(v);
+    BOOST_TEST_REQUIRE(deg == tr.degree(v));
+    BOOST_TEST_REQUIRE(deg >= (tr.is_border(v) ? 2u : 3u),
+                       "vertex " << v.idx() << " degree " << deg);
+  }
+  Tr::face_descriptor bad;
+  BOOST_TEST_REQUIRE(tr.has_valid_triangles(&bad), "invalid triangle " << bad.idx());
+}
+
+} // namespace ip_test
+
+#endif
