@@ -34,3 +34,18 @@ if(TARGET test_triangulation)
            --log_level=test_suite --report_level=short)
   set_tests_properties(corpus_planar_delaunay PROPERTIES LABELS "corpus")
 endif()
+if(TARGET test_subdivision)
+  add_test(NAME corpus_subdivision COMMAND test_subdivision --run_test=corpus_sweep
+           --log_level=test_suite --report_level=short)
+  set_tests_properties(corpus_subdivision PROPERTIES LABELS "corpus")
+endif()
+if(TARGET test_normal_coordinates)
+  add_test(NAME corpus_normal_coordinates COMMAND test_normal_coordinates
+           --run_test=corpus_tracing_sweep --log_level=test_suite --report_level=short)
+  set_tests_properties(corpus_normal_coordinates PROPERTIES LABELS "corpus")
+endif()
+if(TARGET test_validation)
+  add_test(NAME corpus_validation COMMAND test_validation --run_test=corpus_all_meshes
+           --log_level=test_suite --report_level=short)
+  set_tests_properties(corpus_validation PROPERTIES LABELS "corpus")
+endif()

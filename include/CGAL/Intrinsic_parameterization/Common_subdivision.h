@@ -1,0 +1,1001 @@
+// Copyright (c) 2026 Intrinsic_parameterization contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The common subdivision of the input mesh and an intrinsic triangulation:
+// the ordinary triangle mesh whose pieces are the overlaps of input faces and
+// intrinsic faces. Its combinatorics come only from the normal coordinates
+// (Normal_coordinates.h): every input edge is traced through the intrinsic
+// triangles with integer slot arithmetic. Floating point only places the
+// crossings, by unfolding the strip of crossed intrinsic triangles from their
+// lengths. A crossing gets its 3D position by interpolation along the input
+// edge and its UV by interpolation along the intrinsic edge, so per-vertex
+// UVs on the result reproduce the intrinsic parameterization exactly: the map
+// is affine on every piece. This is what an OBJ export must contain for an
+// independent checker to see the intrinsic energies.
+
+#ifndef CGAL_INTRINSIC_PARAMETERIZATION_COMMON_SUBDIVISION_H
+#define CGAL_INTRINSIC_PARAMETERIZATION_COMMON_SUBDIVISION_H
+
+#include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
+#include <CGAL/Intrinsic_parameterization/Normal_coordinates.h>
+
+#include <CGAL/Cartesian_converter.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/Dynamic_property_map.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_parameterization {
+
+/// Where a vertex of the common subdivision lies on the input surface.
+/// Either it is an input vertex (`input_vertex != npos`), or it is the
+/// crossing of an input edge and an intrinsic edge: the point
+/// (1 − t)·p(edge_source) + t·p(edge_target) with t = `edge_parameter`,
+/// which is also the point at parameter `intrinsic_parameter` from
+/// `source(halfedge(intrinsic_edge))` along the intrinsic edge.
+struct Subdivision_vertex_location {
+  static constexpr std::size_t npos = (std::numeric_limits<std::size_t>::max)();
+  std::size_t input_vertex = npos;   ///< input vertex index, or npos for a crossing
+  std::size_t input_edge = npos;     ///< input edge id (`Normal_coordinates` numbering)
+  std::size_t edge_source = npos;    ///< input vertex index of the edge's source (the lower index)
+  std::size_t edge_target = npos;    ///< input vertex index of the edge's target
+  double edge_parameter = 0;         ///< t along the input edge, in [0, 1]
+  std::size_t intrinsic_edge = npos; ///< intrinsic edge index (`tr.mesh()` edge index)
+  double intrinsic_parameter = 0;    ///< t along the intrinsic edge, in [0, 1]
+  bool is_input_vertex() const { return input_vertex != npos; }
+};
+
+/// Counts and timings of one extraction.
+struct Common_subdivision_statistics {
+  std::size_t input_vertices = 0;
+  std::size_t input_faces = 0;
+  std::size_t intrinsic_faces = 0;
+  std::size_t crossings = 0; ///< Σ_e max(n_e, 0): vertices added to the input vertices
+  std::size_t vertices = 0;  ///< = input_vertices + crossings
+  std::size_t faces = 0;
+  double vertex_ratio = 0; ///< vertices / input_vertices
+  /// crossing parameters that left [0, 1] (or met a non-transversal layout)
+  /// and were clamped, or were moved to keep the order along an edge
+  std::size_t clamped_parameters = 0;
+  /// max over traced input edges of | |unfolded u→w| − |input u→w| | / |input u→w|:
+  /// how well the unfolded intrinsic strips reproduce the input geometry
+  double max_unfolding_error = 0;
+  /// faces whose three 3D points are collinear in floating point (possible only
+  /// where crossings lie within rounding of each other; expected 0)
+  std::size_t zero_area_faces = 0;
+  double seconds = 0;          ///< whole extraction
+  double seconds_trace = 0;    ///< tracing and placing the crossings
+  double seconds_slice = 0;    ///< slicing intrinsic faces into pieces (the mesh connectivity)
+  double seconds_vertices = 0; ///< positions, locations and UVs of the vertices
+};
+
+/// \ingroup PkgIntrinsicParameterizationRef
+/// The common subdivision of an input triangle mesh and an intrinsic
+/// triangulation of it, as a `CGAL::Surface_mesh` with properties:
+/// - `"v:location"` (`Subdivision_vertex_location`): where each vertex lies;
+///   vertex `i < input_vertices` is input vertex `i`, the others are crossings;
+/// - `"v:uv"` (`Point_2`), when per-vertex UVs of the intrinsic triangulation
+///   were given: affine on every piece, equal to the intrinsic map;
+/// - `"f:input_face"` (`std::size_t`): the input face (position in `faces(tm)`)
+///   containing the face;
+/// - `"f:intrinsic_face"` (`std::size_t`): the intrinsic face (index in
+///   `tr.mesh()`) containing it.
+/// `input_edge_vertices(i)` lists the vertices along input edge `i` in order.
+/// Produced by `make_common_subdivision()`.
+class Common_subdivision {
+ public:
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+  typedef Kernel::Point_3 Point_3;
+  typedef Kernel::Point_2 Point_2;
+  typedef CGAL::Surface_mesh<Point_3> Mesh;
+  typedef Mesh::Vertex_index vertex_descriptor;
+  typedef Mesh::Face_index face_descriptor;
+  typedef Mesh::Property_map<vertex_descriptor, Subdivision_vertex_location> Location_map;
+  typedef Mesh::Property_map<vertex_descriptor, Point_2> UV_map;
+  typedef Mesh::Property_map<face_descriptor, std::size_t> Face_index_map;
+
+  /// False when the extraction failed; `error()` says why (naming the face
+  /// or edge at fault) and the mesh is then empty.
+  bool is_valid() const { return m_error.empty(); }
+  const std::string& error() const { return m_error; }
+
+  const Mesh& mesh() const { return m_mesh; }
+  Mesh& mesh() { return m_mesh; }
+  const Common_subdivision_statistics& statistics() const { return m_stats; }
+
+  bool has_uv() const { return m_has_uv; }
+  UV_map uv_map() const { return m_uv; }
+  Location_map location_map() const { return m_location; }
+  Face_index_map input_face_map() const { return m_input_face; }
+  Face_index_map intrinsic_face_map() const { return m_intrinsic_face; }
+
+  /// Number of input edges (`Normal_coordinates` numbering).
+  std::size_t number_of_input_edges() const { return m_edge_source.size(); }
+  /// Endpoints (input vertex indices, source < target) of input edge `i`.
+  std::size_t input_edge_source(std::size_t i) const { return m_edge_source[i]; }
+  std::size_t input_edge_target(std::size_t i) const { return m_edge_target[i]; }
+  /// The subdivision vertices along input edge `i`, from its source to its
+  /// target (both included).
+  std::vector<vertex_descriptor> input_edge_vertices(std::size_t i) const {
+    std::vector<vertex_descriptor> r;
+    r.reserve(m_edge_count[i] + 2);
+    r.push_back(vertex_descriptor(static_cast<Mesh::size_type>(m_edge_source[i])));
+    for (std::size_t k = m_edge_first[i]; k < m_edge_first[i] + m_edge_count[i]; ++k)
+      r.push_back(vertex_descriptor(static_cast<Mesh::size_type>(m_edge_walk[k])));
+    r.push_back(vertex_descriptor(static_cast<Mesh::size_type>(m_edge_target[i])));
+    return r;
+  }
+  /// The input edges as polylines in UV (empty without UVs): the images of
+  /// the input mesh's edges under the intrinsic parameterization.
+  std::vector<std::vector<Point_2>> input_edge_polylines_uv() const {
+    std::vector<std::vector<Point_2>> res;
+    if (!m_has_uv) return res;
+    res.resize(number_of_input_edges());
+    for (std::size_t i = 0; i < res.size(); ++i)
+      for (vertex_descriptor v : input_edge_vertices(i))
+        res[i].push_back(m_uv[v]);
+    return res;
+  }
+
+  /// \cond SKIP_IN_MANUAL
+  // filled by the extraction
+  Mesh m_mesh;
+  std::string m_error;
+  Common_subdivision_statistics m_stats;
+  bool m_has_uv = false;
+  UV_map m_uv;
+  Location_map m_location;
+  Face_index_map m_input_face, m_intrinsic_face;
+  std::vector<std::size_t> m_edge_source, m_edge_target, m_edge_first, m_edge_count;
+  std::vector<std::uint32_t> m_edge_walk; // vertex ids of the crossings, edge by edge
+  /// \endcond
+};
+
+namespace internal {
+
+struct No_uv {};
+
+// UVs given as a vector (of Eigen::Vector2d, Point_2, anything with x(), y()).
+template <class P>
+inline bool subdivision_uv(const std::vector<P>& uv, std::size_t i, double& u, double& v) {
+  if (i >= uv.size()) return false;
+  u = CGAL::to_double(uv[i].x());
+  v = CGAL::to_double(uv[i].y());
+  return true;
+}
+// UVs given as a property map keyed by the triangulation's vertex descriptor.
+template <class Map>
+inline bool subdivision_uv(const Map& uv, std::size_t i, double& u, double& v) {
+  typedef typename boost::property_traits<Map>::key_type Key;
+  const auto p = get(uv, Key(i)); // vertex i of the triangulation
+  u = CGAL::to_double(p.x());
+  v = CGAL::to_double(p.y());
+  return true;
+}
+inline bool subdivision_uv(const No_uv&, std::size_t, double&, double&) {
+  return false;
+}
+
+// Strips are unfolded in extended precision: the error of a crossing grows
+// along the strip, and in a thin intrinsic triangle it is amplified by the
+// ratio of its length to its height.
+typedef long double Sub_real;
+struct Sub_v2 {
+  Sub_real x, y;
+};
+inline Sub_v2 operator-(Sub_v2 a, Sub_v2 b) {
+  return {a.x - b.x, a.y - b.y};
+}
+inline Sub_real sub_cross(Sub_v2 a, Sub_v2 b) {
+  return a.x * b.y - a.y * b.x;
+}
+inline Sub_real sub_dot(Sub_v2 a, Sub_v2 b) {
+  return a.x * b.x + a.y * b.y;
+}
+
+// Layout of the triangle with sides l_ij, l_jk, l_ki: i at the origin, j on
+// the positive x axis, k = (x, y) with y > 0 (Kahan's Heron for the height).
+inline Sub_v2 sub_layout(double l_ij, double l_jk, double l_ki) {
+  const Sub_real e = l_ij, b = l_jk, a = l_ki;
+  Sub_real s[3] = {e, a, b};
+  if (s[0] < s[1]) std::swap(s[0], s[1]);
+  if (s[1] < s[2]) std::swap(s[1], s[2]);
+  if (s[0] < s[1]) std::swap(s[0], s[1]);
+  const Sub_real h = (s[0] + (s[1] + s[2])) * (s[2] - (s[0] - s[1])) * (s[2] + (s[0] - s[1])) *
+                     (s[0] + (s[1] - s[2]));
+  return {((e - b) * (e + b) + a * a) / (2 * e), h > 0 ? std::sqrt(h) / (2 * e) : Sub_real(0)};
+}
+
+template <class GeomTraits, class TriangleMesh, class VertexPointMap, class UVs>
+class Common_subdivision_builder {
+  typedef Intrinsic_triangulation<GeomTraits> Tr;
+  typedef Normal_coordinates<GeomTraits> NC;
+  typedef typename Tr::Triangle_mesh TM;
+  typedef typename Tr::halfedge_descriptor halfedge_descriptor;
+  typedef typename Tr::edge_descriptor edge_descriptor;
+  typedef typename Tr::vertex_descriptor vertex_descriptor;
+  typedef typename Tr::face_descriptor face_descriptor;
+  typedef Common_subdivision::Mesh Out_mesh;
+  static constexpr std::size_t npos = NC::npos;
+
+  struct Strip_crossing {
+    std::size_t id; // crossing id
+    Sub_v2 a, b;    // unfolded positions of source(x) and target(x)
+    bool forward;   // x == halfedge(edge(x))
+  };
+
+ public:
+  Common_subdivision_builder(const TriangleMesh& tm, VertexPointMap vpm, const Tr& tr, const NC& nc,
+                             const UVs& uv, Common_subdivision& out)
+      : m_tm(tm), m_vpm(vpm), m_tr(tr), m_nc(nc), m_uv(uv), m_out(out), m_m(tr.mesh()) {}
+
+  void run() {
+    typedef std::chrono::steady_clock Clock;
+    const auto t0 = Clock::now();
+    if (!check_input()) return fail();
+    if (!trace_all()) return fail();
+    const auto t1 = Clock::now();
+    if (!slice_all()) return fail();
+    const auto t2 = Clock::now();
+    if (!place_vertices()) return fail();
+    const auto t3 = Clock::now();
+    Common_subdivision_statistics& st = m_out.m_stats;
+    st.seconds_trace = std::chrono::duration<double>(t1 - t0).count();
+    st.seconds_slice = std::chrono::duration<double>(t2 - t1).count();
+    st.seconds_vertices = std::chrono::duration<double>(t3 - t2).count();
+    st.seconds = std::chrono::duration<double>(t3 - t0).count();
+  }
+
+ private:
+  void fail() {
+    m_out.m_mesh.clear();
+    m_out.m_has_uv = false;
+    if (m_out.m_error.empty()) m_out.m_error = "common subdivision: unknown failure";
+  }
+  bool error(const std::string& s) {
+    m_out.m_error = s;
+    return false;
+  }
+
+  // ---------------------------------------------------------------------------
+  bool check_input() {
+    typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor in_vertex;
+    typedef typename boost::graph_traits<TriangleMesh>::face_descriptor in_face;
+    typedef typename boost::property_traits<VertexPointMap>::value_type In_point;
+    typedef typename CGAL::Kernel_traits<In_point>::Kernel In_kernel;
+    CGAL::Cartesian_converter<In_kernel, Common_subdivision::Kernel> to_out;
+
+    if (!m_nc.is_valid()) return error("normal coordinates are not valid: " + m_nc.error());
+    if (&m_nc.triangulation() != &m_tr)
+      return error("the normal coordinates belong to another intrinsic triangulation");
+    if (!m_tr.is_valid()) return error("invalid intrinsic triangulation: " + m_tr.error());
+    const std::size_t nv = m_tr.number_of_vertices();
+    if (m_nc.number_of_input_vertices() != nv)
+      return error("the normal coordinates do not match the triangulation's vertices");
+
+    // input vertices: index = position in vertices(tm)
+    auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), m_tm);
+    std::size_t count = 0;
+    m_p3.clear();
+    m_p3.reserve(nv);
+    for (in_vertex v : vertices(m_tm)) {
+      put(index, v, count++);
+      const In_point& p = get(m_vpm, v);
+      m_p3.push_back(to_out(p));
+    }
+    if (count != nv)
+      return error("the input mesh has " + std::to_string(count) +
+                   " vertices, the intrinsic triangulation " + std::to_string(nv));
+    for (std::size_t i = 0; i < nv; ++i)
+      if (!std::isfinite(m_p3[i].x()) || !std::isfinite(m_p3[i].y()) || !std::isfinite(m_p3[i].z()))
+        return error("input vertex " + std::to_string(i) + " has a non-finite coordinate");
+    // faces: same order and corners as when the normal coordinates were made;
+    // zero-area faces are reported (no layout of them can place crossings)
+    std::size_t f = 0;
+    const std::size_t nf = m_nc.number_of_input_faces();
+    for (in_face fd : faces(m_tm)) {
+      if (f >= nf) return error("the input mesh has more faces than the normal coordinates");
+      std::array<std::size_t, 3> c{{npos, npos, npos}};
+      std::array<In_point, 3> p;
+      int k = 0;
+      for (in_vertex v : CGAL::vertices_around_face(halfedge(fd, m_tm), m_tm)) {
+        if (k == 3) return error("input face " + std::to_string(f) + " is not a triangle");
+        c[k] = get(index, v);
+        p[k] = get(m_vpm, v);
+        ++k;
+      }
+      if (k != 3) return error("input face " + std::to_string(f) + " is not a triangle");
+      bool same = false;
+      for (int r = 0; r < 3 && !same; ++r)
+        same = c[0] == m_nc.input_face_vertex(f, r) &&
+               c[1] == m_nc.input_face_vertex(f, (r + 1) % 3) &&
+               c[2] == m_nc.input_face_vertex(f, (r + 2) % 3);
+      if (!same)
+        return error("input face " + std::to_string(f) +
+                     " differs from the mesh the intrinsic triangulation was built from");
+      if (typename In_kernel::Collinear_3()(p[0], p[1], p[2]))
+        return error("input face " + std::to_string(f) + " (vertices " + std::to_string(c[0]) +
+                     ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) +
+                     ") has zero area: its corners are collinear or coincide, so crossings "
+                     "inside it cannot be placed (remove or repair degenerate faces first)");
+      ++f;
+    }
+    if (f != nf) return error("the input mesh has fewer faces than the normal coordinates");
+    face_descriptor bad;
+    if (!m_tr.has_valid_triangles(&bad))
+      return error("intrinsic face " + std::to_string(bad.idx()) +
+                   " violates the strict triangle inequality: it cannot be laid out");
+
+    // UVs
+    m_has_uv = false;
+    m_uv2.clear();
+    double u, v;
+    if (subdivision_uv(m_uv, 0, u, v) || nv == 0) {
+      m_has_uv = nv > 0;
+      m_uv2.resize(2 * nv);
+      for (std::size_t i = 0; i < nv; ++i) {
+        if (!subdivision_uv(m_uv, i, u, v))
+          return error("the UV array has fewer entries (" + std::to_string(i) + ") than vertices");
+        if (!std::isfinite(u) || !std::isfinite(v))
+          return error("the UV of vertex " + std::to_string(i) + " is not finite");
+        m_uv2[2 * i] = u;
+        m_uv2[2 * i + 1] = v;
+      }
+    }
+
+    // crossing slots: edge e owns ids off[e] .. off[e] + n⁺_e - 1, from source(halfedge(e))
+    m_off.assign(m_m.number_of_edges() + 1, 0);
+    std::size_t total = 0;
+    for (std::size_t e = 0; e < m_m.number_of_edges(); ++e) {
+      m_off[e] = total;
+      total += static_cast<std::size_t>(
+          m_nc.crossings(edge_descriptor(static_cast<typename TM::size_type>(e))));
+    }
+    m_off[m_m.number_of_edges()] = total;
+    m_nv = nv;
+    m_total = total;
+    m_t.assign(total, 0.0);
+    m_s.assign(total, 0.0);
+    m_H.assign(total, npos);
+    return true;
+  }
+
+  std::size_t crossing_id(halfedge_descriptor x, int k_from_source) const {
+    const std::size_t e = x.idx() / 2;
+    const int n = m_nc.crossings(x);
+    const int k = (x.idx() % 2 == 0) ? k_from_source : n - 1 - k_from_source;
+    return m_off[e] + static_cast<std::size_t>(k);
+  }
+  bool forward(halfedge_descriptor x) const { return x.idx() % 2 == 0; } // x == halfedge(edge(x))
+
+  Sub_v2 layout(halfedge_descriptor g) const {
+    const std::array<double, 3> l = m_tr.face_lengths(g);
+    return sub_layout(l[0], l[1], l[2]);
+  }
+  // apex of face(g) given the unfolded positions of source(g) and target(g)
+  Sub_v2 apex(halfedge_descriptor g, Sub_v2 ps, Sub_v2 pt, bool& ok) const {
+    const Sub_v2 L = layout(g);
+    Sub_v2 e1 = pt - ps;
+    const Sub_real len = std::sqrt(sub_dot(e1, e1));
+    if (!(len > 0) || !std::isfinite(static_cast<double>(len)) ||
+        !std::isfinite(static_cast<double>(L.x)) || !std::isfinite(static_cast<double>(L.y))) {
+      ok = false;
+      return ps;
+    }
+    e1.x /= len;
+    e1.y /= len;
+    return {ps.x + L.x * e1.x - L.y * e1.y, ps.y + L.x * e1.y + L.y * e1.x};
+  }
+
+  // ---------------------------------------------------------------------------
+  // Tracing: every input edge not coinciding with an intrinsic edge is traced
+  // from its lower-index endpoint, combinatorially.
+  bool trace_all() {
+    const std::size_t n_in_edges = m_nc.number_of_input_edges();
+    std::vector<std::size_t>& es = m_out.m_edge_source;
+    std::vector<std::size_t>& et = m_out.m_edge_target;
+    es.assign(n_in_edges, npos);
+    et.assign(n_in_edges, npos);
+    m_out.m_edge_first.assign(n_in_edges, 0);
+    m_out.m_edge_count.assign(n_in_edges, 0);
+    m_out.m_edge_walk.clear();
+    m_out.m_edge_walk.reserve(m_total);
+    std::vector<char> seen(n_in_edges, 0);
+
+    // input edges that are intrinsic edges
+    for (edge_descriptor e : m_m.edges()) {
+      if (m_nc.n(e) != -1) continue;
+      const halfedge_descriptor h = m_m.halfedge(e);
+      const vertex_descriptor u = m_m.source(h);
+      const std::size_t H = m_nc.input_halfedge_id(u, m_nc.roundabout(h));
+      const typename NC::Input_halfedge& ih = m_nc.input_halfedge(H);
+      if (ih.target != m_m.target(h).idx())
+        return error("intrinsic edge " + std::to_string(e.idx()) +
+                     " is marked as an input edge but its roundabout names another one");
+      if (seen[ih.edge]) return error("input edge " + std::to_string(ih.edge) + " found twice");
+      seen[ih.edge] = 1;
+      es[ih.edge] = (std::min)(std::size_t(u.idx()), ih.target);
+      et[ih.edge] = (std::max)(std::size_t(u.idx()), ih.target);
+    }
+
+    std::vector<Strip_crossing> strip;
+    for (face_descriptor f : m_m.faces()) {
+      halfedge_descriptor h = m_m.halfedge(f);
+      Corner_counts cc;
+      if (!m_nc.corner_counts(h, cc))
+        return error("intrinsic face " + std::to_string(f.idx()) +
+                     ": crossing numbers of no arc system");
+      // at most one corner has fans: make it source(h)
+      if (cc.fan[1] > 0)
+        h = m_m.next(h);
+      else if (cc.fan[2] > 0)
+        h = m_m.prev(h);
+      else if (cc.fan[0] == 0)
+        continue;
+      m_nc.corner_counts(h, cc);
+      const vertex_descriptor u = m_m.source(h);
+      const std::size_t du = m_nc.input_degree(u);
+      const std::size_t base = m_nc.roundabout(h) + (m_nc.n(h) == -1 ? 1 : 0);
+      for (int t = 0; t < cc.fan[0]; ++t) {
+        const std::size_t H = m_nc.input_halfedge_id(u, (base + t) % du);
+        const typename NC::Input_halfedge& ih = m_nc.input_halfedge(H);
+        if (ih.target < u.idx()) continue; // traced from the other end
+        if (seen[ih.edge]) return error("input edge " + std::to_string(ih.edge) + " found twice");
+        seen[ih.edge] = 1;
+        if (!trace(h, cc, t, H, strip)) return false;
+      }
+    }
+    for (std::size_t i = 0; i < n_in_edges; ++i)
+      if (!seen[i]) return error("input edge " + std::to_string(i) + " was not found in the trace");
+    for (std::size_t c = 0; c < m_total; ++c)
+      if (m_H[c] == npos) return error("a crossing slot was not reached by any input edge");
+    // keep the order along every intrinsic edge (exact from the slots)
+    for (std::size_t e = 0; e + 1 < m_off.size(); ++e)
+      for (std::size_t c = m_off[e] + 1; c < m_off[e + 1]; ++c)
+        if (m_t[c] < m_t[c - 1]) {
+          m_t[c] = m_t[c - 1];
+          ++m_out.m_stats.clamped_parameters;
+        }
+    return true;
+  }
+
+  bool trace(halfedge_descriptor h, const Corner_counts& cc0, int t, std::size_t H,
+             std::vector<Strip_crossing>& strip) {
+    const typename NC::Input_halfedge& ih = m_nc.input_halfedge(H);
+    const vertex_descriptor u = m_m.source(h);
+    const std::size_t w = ih.target;
+    const std::size_t H_opp = ih.opposite;
+    m_out.m_edge_source[ih.edge] = u.idx();
+    m_out.m_edge_target[ih.edge] = w;
+    m_out.m_edge_first[ih.edge] = m_out.m_edge_walk.size();
+    strip.clear();
+
+    // first face (u, a, b): the arc leaves through a->b at slot cut(a) + t from a
+    bool ok = true;
+    const Sub_v2 U{0, 0};
+    const Sub_v2 A{m_tr.length(h), 0};
+    const Sub_v2 B = layout(h);
+    halfedge_descriptor x = m_m.next(h);
+    Sub_v2 xs = A, xt = B;
+    int px = cc0.cut[1] + t;
+    Sub_v2 W{0, 0};
+    const std::size_t max_steps = m_total + 1;
+    for (std::size_t step = 0;; ++step) {
+      const int nx = m_nc.crossings(x);
+      if (px < 0 || px >= nx || step > max_steps)
+        return error("tracing input edge " + std::to_string(ih.edge) + " from vertex " +
+                     std::to_string(u.idx()) + " left the slots of intrinsic edge " +
+                     std::to_string(x.idx() / 2) + " (inconsistent normal coordinates)");
+      const std::size_t id = crossing_id(x, px);
+      if (m_H[id] != npos)
+        return error("crossing slot " + std::to_string(px) + " of intrinsic edge " +
+                     std::to_string(x.idx() / 2) + " reached twice");
+      const halfedge_descriptor g = m_m.opposite(x); // the face we enter
+      // the input halfedge oriented to enter face(halfedge(e))
+      m_H[id] = forward(g) ? H : H_opp;
+      m_out.m_edge_walk.push_back(static_cast<std::uint32_t>(m_nv + id));
+      ++m_out.m_edge_count[ih.edge];
+      strip.push_back({id, xs, xt, forward(x)});
+      if (m_m.is_border(g))
+        return error("tracing input edge " + std::to_string(ih.edge) +
+                     " reached the border at intrinsic edge " + std::to_string(x.idx() / 2));
+      const int p = nx - 1 - px; // slot from source(g)
+      const Sub_v2 gs = xt, gt = xs;
+      const Sub_v2 C = apex(g, gs, gt, ok);
+      if (!ok)
+        return error("intrinsic face " + std::to_string(m_m.face(g).idx()) +
+                     " could not be laid out while tracing input edge " + std::to_string(ih.edge));
+      Corner_counts cc;
+      if (!m_nc.corner_counts(g, cc))
+        return error("intrinsic face " + std::to_string(m_m.face(g).idx()) +
+                     ": crossing numbers of no arc system");
+      const int cA = cc.cut[0], eC = cc.fan[2];
+      if (p < cA) { // cut corner source(g): leave through apex -> source(g)
+        x = m_m.prev(g);
+        px = m_nc.crossings(x) - 1 - p;
+        xs = C;
+        xt = gs;
+      } else if (p >= cA + eC) { // cut corner target(g): leave through target(g) -> apex
+        x = m_m.next(g);
+        px = nx - 1 - p;
+        xs = gt;
+        xt = C;
+      } else {                                      // end at the apex
+        const halfedge_descriptor ca = m_m.prev(g); // apex -> source(g)
+        const vertex_descriptor c = m_m.source(ca);
+        const std::size_t dc = m_nc.input_degree(c);
+        const std::size_t q =
+            (m_nc.roundabout(ca) + (m_nc.n(ca) == -1 ? 1 : 0) + static_cast<std::size_t>(p - cA)) %
+            dc;
+        if (c.idx() != w || m_nc.input_halfedge_id(c, q) != H_opp)
+          return error("tracing input edge " + std::to_string(ih.edge) + " from vertex " +
+                       std::to_string(u.idx()) + " ended at vertex " + std::to_string(c.idx()) +
+                       " instead of " + std::to_string(w) + " (inconsistent normal coordinates)");
+        W = C;
+        break;
+      }
+    }
+    // geometry: intersect the straight segment U W with every crossed edge
+    const Sub_v2 UW = W - U;
+    const Sub_real len2 = sub_dot(UW, UW);
+    const Point_3& p_u = m_p3[u.idx()];
+    const Point_3& p_w = m_p3[w];
+    const double L3 = std::sqrt(CGAL::to_double(CGAL::squared_distance(p_u, p_w)));
+    if (!(len2 > 0) || !std::isfinite(static_cast<double>(len2)))
+      return error("input edge " + std::to_string(ih.edge) + " unfolds to a degenerate segment");
+    const double unfold_err = std::abs(static_cast<double>(std::sqrt(len2)) - L3) / L3;
+    if (unfold_err > m_out.m_stats.max_unfolding_error)
+      m_out.m_stats.max_unfolding_error = unfold_err;
+    Sub_real s_prev = 0;
+    for (const Strip_crossing& sc : strip) {
+      const Sub_real da = sub_cross(UW, sc.a - U), db = sub_cross(UW, sc.b - U);
+      Sub_real tx;
+      const Sub_real den = da - db;
+      if ((da > 0 && db < 0) || (da < 0 && db > 0)) {
+        tx = da / den;
+      } else { // not transversal in floating point: take the nearer endpoint
+        tx = std::abs(da) <= std::abs(db) ? 0.0 : 1.0;
+        ++m_out.m_stats.clamped_parameters;
+      }
+      if (!(tx >= 0)) tx = 0;
+      if (!(tx <= 1)) tx = 1;
+      const Sub_v2 X{sc.a.x + tx * (sc.b.x - sc.a.x), sc.a.y + tx * (sc.b.y - sc.a.y)};
+      Sub_real s = sub_dot(X - U, UW) / len2;
+      if (!(s >= s_prev)) {
+        if (s < s_prev) ++m_out.m_stats.clamped_parameters;
+        s = s_prev;
+      }
+      if (!(s <= 1)) {
+        s = 1;
+        ++m_out.m_stats.clamped_parameters;
+      }
+      s_prev = s;
+      m_s[sc.id] = static_cast<double>(s);
+      m_t[sc.id] = static_cast<double>(sc.forward ? tx : 1 - tx);
+    }
+    return true;
+  }
+
+  // ---------------------------------------------------------------------------
+  // Slicing each intrinsic face into the pieces of its overlap with input
+  // faces, written directly as Surface_mesh connectivity. Everything is
+  // numbered in advance from the crossing counts: with C = Σ_e n⁺_e the result
+  // has V + C vertices, F + 2C triangles (a face with k boundary points is cut
+  // into k − 2 triangles) and E + 3C edges: the n⁺_e + 1 segments of each
+  // intrinsic edge, then, per intrinsic face, its n⁺_ab + n⁺_bc + n⁺_ca inner
+  // edges (the arcs of input edges first, then the fan diagonals of pieces).
+
+  typedef Out_mesh::Halfedge_index Out_halfedge;
+  typedef Out_mesh::size_type Out_size;
+
+  // subdivision vertex at slot k (from source(x)) of the side x
+  std::uint32_t pt(halfedge_descriptor x, int k) const {
+    return static_cast<std::uint32_t>(m_nv + crossing_id(x, k));
+  }
+  // subdivision halfedge along x on its segment s (0..n⁺(x)) counted from source(x)
+  std::uint32_t seg(halfedge_descriptor x, int s) const {
+    const std::size_t e = x.idx() / 2;
+    const int n = m_nc.crossings(x);
+    const std::size_t id = e + m_off[e] + static_cast<std::size_t>(forward(x) ? s : n - s);
+    return static_cast<std::uint32_t>(2 * id + (forward(x) ? 0 : 1));
+  }
+
+  // input face containing segment s (0..n⁺) of side x, counted from source(x)
+  std::size_t segment_face(halfedge_descriptor x, int s) const {
+    const int n = m_nc.n(x);
+    const vertex_descriptor a = m_m.source(x);
+    if (n == -1) return m_nc.input_halfedge(m_nc.input_halfedge_id(a, m_nc.roundabout(x))).face;
+    if (n == 0) {
+      const std::size_t d = m_nc.input_degree(a);
+      return m_nc.input_halfedge(m_nc.input_halfedge_id(a, (m_nc.roundabout(x) + d - 1) % d)).face;
+    }
+    const std::size_t id = crossing_id(x, s < n ? s : n - 1);
+    std::size_t H = m_H[id];                              // enters face(halfedge(e))
+    if (!forward(x)) H = m_nc.input_halfedge(H).opposite; // now enters face(x)
+    // before the crossing (towards source(x)) lies left of H
+    if (s == n) H = m_nc.input_halfedge(H).opposite;
+    return m_nc.input_halfedge(H).face;
+  }
+
+  // A convex piece: vertices pv[0..m) and the halfedges pe[i] from pv[i] to
+  // pv[i + 1]; it lies in the input face of segment s of side x.
+  bool piece(const std::uint32_t* pv, const std::uint32_t* pe, int m, halfedge_descriptor x, int s,
+             std::size_t f) {
+    const std::size_t in_face = segment_face(x, s);
+    if (in_face == npos)
+      return error("intrinsic face " + std::to_string(f) +
+                   ": a piece was assigned to the border (inconsistent normal coordinates)");
+    Out_mesh& mesh = m_out.m_mesh;
+    std::uint32_t diag_prev = 0; // halfedge p0 -> p_i of the previous fan diagonal
+    for (int i = 1; i + 1 < m; ++i) {
+      if (m_next_face >= m_nfaces || (i + 2 < m && m_next_inner >= m_inner_end))
+        return error("intrinsic face " + std::to_string(f) +
+                     ": pieces do not match the crossing counts (internal error)");
+      const std::uint32_t e0 = i == 1 ? pe[0] : diag_prev;
+      const std::uint32_t e1 = pe[i];
+      std::uint32_t e2;
+      if (i + 2 == m) {
+        e2 = pe[m - 1];
+      } else {
+        const std::uint32_t d = static_cast<std::uint32_t>(2 * m_next_inner++); // p0 -> p_{i+1}
+        e2 = d + 1;
+        diag_prev = d;
+      }
+      const Out_mesh::Face_index fd(static_cast<Out_size>(m_next_face++));
+      const Out_halfedge h0(e0), h1(e1), h2(e2);
+      mesh.set_halfedge(fd, h0);
+      mesh.set_face(h0, fd);
+      mesh.set_face(h1, fd);
+      mesh.set_face(h2, fd);
+      mesh.set_next(h0, h1);
+      mesh.set_next(h1, h2);
+      mesh.set_next(h2, h0);
+      typedef Common_subdivision::vertex_descriptor V;
+      mesh.set_target(h0, V(static_cast<Out_size>(pv[i])));
+      mesh.set_target(h1, V(static_cast<Out_size>(pv[i + 1])));
+      mesh.set_target(h2, V(static_cast<Out_size>(pv[0])));
+      m_out.m_input_face[fd] = in_face;
+      m_out.m_intrinsic_face[fd] = f;
+    }
+    return true;
+  }
+
+  bool slice_all() {
+    typedef Common_subdivision::vertex_descriptor V;
+    Common_subdivision& out = m_out;
+    Out_mesh& mesh = out.m_mesh;
+    mesh.clear();
+    const std::size_t ne = m_m.number_of_edges();
+    const std::size_t nverts = m_nv + m_total;
+    m_nfaces = m_m.number_of_faces() + 2 * m_total;
+    const std::size_t nedges = ne + 3 * m_total;
+    if (nedges >= (std::numeric_limits<std::uint32_t>::max)() / 2)
+      return error("the common subdivision would be too large for a Surface_mesh");
+    mesh.resize(static_cast<Out_size>(nverts), static_cast<Out_size>(nedges),
+                static_cast<Out_size>(m_nfaces));
+    out.m_location = mesh.add_property_map<V, Subdivision_vertex_location>("v:location").first;
+    out.m_has_uv = m_has_uv;
+    if (m_has_uv) out.m_uv = mesh.add_property_map<V, Common_subdivision::Point_2>("v:uv").first;
+    out.m_input_face =
+        mesh.add_property_map<Common_subdivision::face_descriptor, std::size_t>("f:input_face")
+            .first;
+    out.m_intrinsic_face =
+        mesh.add_property_map<Common_subdivision::face_descriptor, std::size_t>("f:intrinsic_face")
+            .first;
+    m_next_face = 0;
+    m_next_inner = ne + m_total;
+    for (face_descriptor f : m_m.faces()) {
+      halfedge_descriptor g = m_m.halfedge(f);
+      Corner_counts cc;
+      if (!m_nc.corner_counts(g, cc))
+        return error("intrinsic face " + std::to_string(f.idx()) +
+                     ": crossing numbers of no arc system");
+      // rotate so that fans, if any, start at the apex
+      if (cc.fan[0] > 0)
+        g = m_m.next(g);
+      else if (cc.fan[1] > 0)
+        g = m_m.prev(g);
+      m_nc.corner_counts(g, cc);
+      m_inner_end =
+          m_next_inner + static_cast<std::size_t>(m_nc.crossings(g) + m_nc.crossings(m_m.next(g)) +
+                                                  m_nc.crossings(m_m.prev(g)));
+      if (!slice(f.idx(), g, cc)) return false;
+      if (m_next_inner != m_inner_end)
+        return error("intrinsic face " + std::to_string(f.idx()) +
+                     ": pieces do not match the crossing counts (internal error)");
+    }
+    if (m_next_face != m_nfaces)
+      return error("the pieces do not match the crossing counts (internal error)");
+    // border: the border halfedges of the (uncrossed) border edges, in the same cycles
+    // each vertex's halfedge: an incoming one (the border one at a border vertex)
+    for (halfedge_descriptor h : m_m.halfedges()) {
+      const int n = m_nc.crossings(h);
+      const Out_halfedge last(seg(h, n)); // ends at target(h)
+      mesh.set_halfedge(V(static_cast<Out_size>(m_m.target(h).idx())), last);
+      if (forward(h)) // segment k ends at crossing k
+        for (int k = 0; k < n; ++k)
+          mesh.set_halfedge(V(static_cast<Out_size>(pt(h, k))), Out_halfedge(seg(h, k)));
+    }
+    for (halfedge_descriptor h : m_m.halfedges()) {
+      if (!m_m.is_border(h)) continue;
+      if (m_nc.n(h) != -1)
+        return error("border edge " + std::to_string(h.idx() / 2) + " is crossed by input edges");
+      const Out_halfedge b(seg(h, 0));
+      mesh.set_face(b, Out_mesh::null_face());
+      mesh.set_target(b, V(static_cast<Out_size>(m_m.target(h).idx())));
+      mesh.set_next(b, Out_halfedge(seg(m_m.next(h), 0)));
+      mesh.set_halfedge(V(static_cast<Out_size>(m_m.target(h).idx())), b);
+    }
+    // every halfedge must now be linked
+    for (Out_size i = 0; i < static_cast<Out_size>(2 * nedges); ++i) {
+      const Out_halfedge h(i);
+      if (mesh.next(h) == Out_mesh::null_halfedge() || mesh.target(h) == Out_mesh::null_vertex())
+        return error("subdivision halfedge " + std::to_string(i) +
+                     " was not linked (internal error)");
+    }
+    return true;
+  }
+
+  bool slice(std::size_t f, halfedge_descriptor g, const Corner_counts& cc) {
+    const halfedge_descriptor gn = m_m.next(g), gp = m_m.prev(g);
+    const std::uint32_t A = m_m.source(g).idx(), B = m_m.target(g).idx(), C = m_m.source(gp).idx();
+    const int nAB = m_nc.crossings(g), nBC = m_nc.crossings(gn), nCA = m_nc.crossings(gp);
+    const int cA = cc.cut[0], cB = cc.cut[1], cC = cc.cut[2], eC = cc.fan[2];
+    // inner edge ids of the arcs: corner A, corner B, corner C, fans from C.
+    // Corner arc k runs from P_k (on the side leaving the corner) to Q_k (on
+    // the side entering it); fan t runs from C to its point on AB.
+    const std::size_t arcA = m_next_inner, arcB = arcA + cA, arcC = arcB + cB, fanC = arcC + cC;
+    m_next_inner = fanC + eC;
+    auto fwd = [](std::size_t id) { return static_cast<std::uint32_t>(2 * id); };
+    auto rev = [](std::size_t id) { return static_cast<std::uint32_t>(2 * id + 1); };
+    std::uint32_t pv[6], pe[6];
+    const struct {
+      std::uint32_t v;
+      halfedge_descriptor out, in;
+      int c, n_in;
+      std::size_t arcs;
+    } corners[3] = {
+        {A, g, gp, cA, nCA, arcA}, {B, gn, g, cB, nAB, arcB}, {C, gp, gn, cC, nBC, arcC}};
+    for (const auto& k : corners) {
+      if (k.c == 0) continue;
+      pv[0] = k.v;
+      pv[1] = pt(k.out, 0);
+      pv[2] = pt(k.in, k.n_in - 1);
+      pe[0] = seg(k.out, 0);
+      pe[1] = fwd(k.arcs);
+      pe[2] = seg(k.in, k.n_in);
+      if (!piece(pv, pe, 3, k.out, 0, f)) return false;
+      for (int i = 0; i + 1 < k.c; ++i) {
+        pv[0] = pt(k.out, i);
+        pv[1] = pt(k.out, i + 1);
+        pv[2] = pt(k.in, k.n_in - 2 - i);
+        pv[3] = pt(k.in, k.n_in - 1 - i);
+        pe[0] = seg(k.out, i + 1);
+        pe[1] = fwd(k.arcs + i + 1);
+        pe[2] = seg(k.in, k.n_in - 1 - i);
+        pe[3] = rev(k.arcs + i);
+        if (!piece(pv, pe, 4, k.out, i + 1, f)) return false;
+      }
+    }
+    int m = 0;
+    if (eC > 0) {
+      for (int t = 0; t + 1 < eC; ++t) { // sector between fans t and t + 1
+        pv[0] = pt(g, cA + t);
+        pv[1] = pt(g, cA + t + 1);
+        pv[2] = C;
+        pe[0] = seg(g, cA + t + 1);
+        pe[1] = rev(fanC + t + 1);
+        pe[2] = fwd(fanC + t);
+        if (!piece(pv, pe, 3, g, cA + t + 1, f)) return false;
+      }
+      // left of the first fan
+      pv[m] = cA > 0 ? pt(g, cA - 1) : A;
+      pe[m++] = seg(g, cA);
+      pv[m] = pt(g, cA);
+      pe[m++] = rev(fanC);
+      pv[m] = C;
+      pe[m++] = seg(gp, nCA - cA);
+      if (cA > 0) {
+        pv[m] = pt(gp, nCA - cA);
+        pe[m++] = rev(arcA + cA - 1);
+      }
+      if (!piece(pv, pe, m, g, cA, f)) return false;
+      // right of the last fan
+      m = 0;
+      pv[m] = pt(g, cA + eC - 1);
+      pe[m++] = seg(g, cA + eC);
+      if (cB > 0) {
+        pv[m] = pt(g, nAB - cB);
+        pe[m++] = rev(arcB + cB - 1);
+        pv[m] = pt(gn, cB - 1);
+        pe[m++] = seg(gn, cB);
+      } else {
+        pv[m] = B;
+        pe[m++] = seg(gn, 0);
+      }
+      pv[m] = C;
+      pe[m++] = fwd(fanC + eC - 1);
+      return piece(pv, pe, m, g, cA + eC, f);
+    }
+    // the central piece
+    pv[m] = cA > 0 ? pt(g, cA - 1) : A;
+    pe[m++] = seg(g, cA);
+    if (cB > 0) {
+      pv[m] = pt(g, nAB - cB);
+      pe[m++] = rev(arcB + cB - 1);
+      pv[m] = pt(gn, cB - 1);
+      pe[m++] = seg(gn, cB);
+    } else {
+      pv[m] = B;
+      pe[m++] = seg(gn, 0);
+    }
+    if (cC > 0) {
+      pv[m] = pt(gn, nBC - cC);
+      pe[m++] = rev(arcC + cC - 1);
+      pv[m] = pt(gp, cC - 1);
+      pe[m++] = seg(gp, cC);
+    } else {
+      pv[m] = C;
+      pe[m++] = seg(gp, 0);
+    }
+    if (cA > 0) {
+      pv[m] = pt(gp, nCA - cA);
+      pe[m++] = rev(arcA + cA - 1);
+    }
+    return piece(pv, pe, m, g, cA, f);
+  }
+
+  // ---------------------------------------------------------------------------
+  // Vertex data: input vertices, then crossings (3D along the input edge, UV
+  // along the intrinsic edge).
+  bool place_vertices() {
+    typedef Common_subdivision::vertex_descriptor V;
+    Common_subdivision& out = m_out;
+    Out_mesh& mesh = out.m_mesh;
+    for (std::size_t i = 0; i < m_nv; ++i) {
+      const V v(static_cast<Out_size>(i));
+      mesh.point(v) = m_p3[i];
+      Subdivision_vertex_location loc;
+      loc.input_vertex = i;
+      out.m_location[v] = loc;
+      if (m_has_uv) out.m_uv[v] = Common_subdivision::Point_2(m_uv2[2 * i], m_uv2[2 * i + 1]);
+    }
+    for (std::size_t ie = 0; ie + 1 < m_off.size(); ++ie) {
+      const halfedge_descriptor h =
+          m_m.halfedge(edge_descriptor(static_cast<typename TM::size_type>(ie)));
+      const std::size_t i = m_m.source(h).idx(), j = m_m.target(h).idx();
+      for (std::size_t c = m_off[ie]; c < m_off[ie + 1]; ++c) {
+        const std::size_t in_e = m_nc.input_halfedge(m_H[c]).edge;
+        const std::size_t a = out.m_edge_source[in_e], b = out.m_edge_target[in_e];
+        const double s = m_s[c];
+        const Point_3& pa = m_p3[a];
+        const Point_3& pb = m_p3[b];
+        const Point_3 p(pa.x() + s * (pb.x() - pa.x()), pa.y() + s * (pb.y() - pa.y()),
+                        pa.z() + s * (pb.z() - pa.z()));
+        if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+          return error("crossing on intrinsic edge " + std::to_string(ie) +
+                       " got a non-finite position");
+        const V v(static_cast<Out_size>(m_nv + c));
+        mesh.point(v) = p;
+        Subdivision_vertex_location loc;
+        loc.input_edge = in_e;
+        loc.edge_source = a;
+        loc.edge_target = b;
+        loc.edge_parameter = s;
+        loc.intrinsic_edge = ie;
+        loc.intrinsic_parameter = m_t[c];
+        out.m_location[v] = loc;
+        if (m_has_uv) {
+          const double t = m_t[c];
+          out.m_uv[v] = Common_subdivision::Point_2(
+              m_uv2[2 * i] + t * (m_uv2[2 * j] - m_uv2[2 * i]),
+              m_uv2[2 * i + 1] + t * (m_uv2[2 * j + 1] - m_uv2[2 * i + 1]));
+        }
+      }
+    }
+    Common_subdivision_statistics& st = out.m_stats;
+    st.zero_area_faces = 0;
+    for (Common_subdivision::face_descriptor f : mesh.faces()) {
+      const Out_halfedge h = mesh.halfedge(f);
+      const Point_3& p = mesh.point(mesh.source(h));
+      const Point_3& q = mesh.point(mesh.target(h));
+      const Point_3& r = mesh.point(mesh.target(mesh.next(h)));
+      const double ux = q.x() - p.x(), uy = q.y() - p.y(), uz = q.z() - p.z();
+      const double vx = r.x() - p.x(), vy = r.y() - p.y(), vz = r.z() - p.z();
+      const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+      if (!(cx * cx + cy * cy + cz * cz > 0)) ++st.zero_area_faces;
+    }
+    st.input_vertices = m_nv;
+    st.input_faces = m_nc.number_of_input_faces();
+    st.intrinsic_faces = m_m.number_of_faces();
+    st.crossings = m_total;
+    st.vertices = mesh.number_of_vertices();
+    st.faces = mesh.number_of_faces();
+    st.vertex_ratio = m_nv ? double(st.vertices) / double(m_nv) : 0.0;
+    return true;
+  }
+
+  typedef Common_subdivision::Point_3 Point_3;
+
+  const TriangleMesh& m_tm;
+  VertexPointMap m_vpm;
+  const Tr& m_tr;
+  const NC& m_nc;
+  const UVs& m_uv;
+  Common_subdivision& m_out;
+  const TM& m_m;
+
+  std::vector<Point_3> m_p3;
+  bool m_has_uv = false;
+  std::vector<double> m_uv2;
+  std::size_t m_nv = 0, m_total = 0;
+  std::vector<std::size_t> m_off; // per intrinsic edge
+  std::vector<double> m_t, m_s;   // per crossing
+  std::vector<std::size_t> m_H;   // per crossing: input halfedge entering face(halfedge(e))
+  std::size_t m_nfaces = 0, m_next_face = 0, m_next_inner = 0, m_inner_end = 0;
+};
+
+} // namespace internal
+
+/// Extracts the common subdivision of the input mesh `tm` (vertex points
+/// `vpm`) and the intrinsic triangulation `tr` built from it, whose normal
+/// coordinates `nc` followed every flip. `uv` gives per-vertex UVs of the
+/// intrinsic triangulation, indexed by vertex index: a `std::vector` of
+/// `Eigen::Vector2d` or `Point_2` (anything with `x()`, `y()`), or a property
+/// map keyed by `Intrinsic_triangulation::vertex_descriptor`. The result has
+/// V + Σ_e max(n_e, 0) vertices.
+///
+/// Failures are reported by `Common_subdivision::error()`, never by NaN:
+/// input faces of zero area (collinear or coinciding corners), intrinsic
+/// triangles violating the triangle inequality, a mesh that is not the one
+/// the triangulation was built from, non-finite points or UVs, inconsistent
+/// normal coordinates.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` (the input mesh)
+/// \tparam VertexPointMap a readable property map from its vertices to points
+template <class TriangleMesh, class VertexPointMap, class GeomTraits, class UVs>
+Common_subdivision make_common_subdivision(const TriangleMesh& tm, VertexPointMap vpm,
+                                           const Intrinsic_triangulation<GeomTraits>& tr,
+                                           const Normal_coordinates<GeomTraits>& nc,
+                                           const UVs& uv) {
+  Common_subdivision out;
+  internal::Common_subdivision_builder<GeomTraits, TriangleMesh, VertexPointMap, UVs> b(
+      tm, vpm, tr, nc, uv, out);
+  b.run();
+  return out;
+}
+
+/// Same, with the internal vertex point map of `tm`.
+template <class TriangleMesh, class GeomTraits, class UVs>
+Common_subdivision
+make_common_subdivision(const TriangleMesh& tm, const Intrinsic_triangulation<GeomTraits>& tr,
+                        const Normal_coordinates<GeomTraits>& nc, const UVs& uv) {
+  return make_common_subdivision(tm, get(CGAL::vertex_point, tm), tr, nc, uv);
+}
+
+/// Same, without UVs (no `"v:uv"` map).
+template <class TriangleMesh, class GeomTraits>
+Common_subdivision make_common_subdivision(const TriangleMesh& tm,
+                                           const Intrinsic_triangulation<GeomTraits>& tr,
+                                           const Normal_coordinates<GeomTraits>& nc) {
+  return make_common_subdivision(tm, get(CGAL::vertex_point, tm), tr, nc, internal::No_uv());
+}
+
+} // namespace Intrinsic_parameterization
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_PARAMETERIZATION_COMMON_SUBDIVISION_H
