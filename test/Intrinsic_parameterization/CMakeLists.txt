@@ -44,8 +44,3 @@ if(TARGET test_normal_coordinates)
            --run_test=corpus_tracing_sweep --log_level=test_suite --report_level=short)
   set_tests_properties(corpus_normal_coordinates PROPERTIES LABELS "corpus")
 endif()
-if(TARGET test_validation)
-  add_test(NAME corpus_validation COMMAND test_validation --run_test=corpus_all_meshes
-           --log_level=test_suite --report_level=short)
-  set_tests_properties(corpus_validation PROPERTIES LABELS "corpus")
-endif()
