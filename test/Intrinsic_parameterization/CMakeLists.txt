@@ -44,3 +44,8 @@ if(TARGET test_normal_coordinates)
            --run_test=corpus_tracing_sweep --log_level=test_suite --report_level=short)
   set_tests_properties(corpus_normal_coordinates PROPERTIES LABELS "corpus")
 endif()
+
+# Command-line tool tests (exit codes, outputs, energies against uv_energy.py).
+if(IP_BUILD_TOOLS)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)
+endif()

@@ -1,0 +1,248 @@
+// Copyright (c) 2026 Intrinsic_parameterization contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Options and results shared by every position optimizer (harmonic,
+// conformal, Tutte, projected Newton, ARAP local/global). One explicit,
+// documented options struct with fluent setters rather than a named-parameter
+// pack, because most of these knobs have no CGAL 5.5 named parameter; one
+// result struct so that the alternation (Algorithm 1), the command-line tool
+// and the benchmarks report the same quantities: a status code with a message
+// naming the offending element, the energy in raw and reported conventions,
+// iterations, convergence flags and wall-clock time.
+
+#ifndef CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_OPTIMIZER_OPTIONS_H
+#define CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_OPTIMIZER_OPTIONS_H
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstddef>
+#include <iosfwd>
+#include <limits>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_parameterization {
+
+/// \ingroup PkgIntrinsicParameterizationOptimizers
+/// Why a position optimizer failed (or `OK`). `optimizer_status_message()`
+/// is a `switch` over this enum, so the message table cannot drift from it.
+enum class Optimizer_status {
+  OK = 0,                ///< success (see `Optimizer_result::converged` for convergence)
+  INVALID_TRIANGULATION, ///< the triangulation is invalid, empty or has removed elements
+  NO_BOUNDARY,           ///< the triangulation has no boundary (not a disk)
+  MULTIPLE_BOUNDARIES,   ///< more than one boundary loop (not a disk)
+  BORDER_TOO_SHORT,      ///< fewer than three boundary vertices, or zero or non-finite boundary length
+  UNCONSTRAINED_VERTEX,  ///< a free vertex has no stiffness in a linear system (all faces degenerate)
+  BAD_INITIAL_UV,        ///< the given UV map has the wrong size or a non-finite coordinate
+  INITIAL_UV_INVERTED,   ///< the given start has an inverted or degenerate UV triangle (barrier energy)
+  SOLVER_FAILED,         ///< the sparse factorization failed or produced a non-finite solution
+  NOT_INJECTIVE,         ///< the Tutte embedding has a triangle that is not positively oriented
+  NON_FINITE_ENERGY,     ///< the energy is not finite at the start or at the result
+  UNSUPPORTED_ENERGY,    ///< no optimizer implements this energy's `default_optimizer`
+  INVALID_OPTION         ///< an option is out of range (e.g. a pinned vertex that does not exist)
+};
+
+/// A message for each `Optimizer_status`.
+inline const char* optimizer_status_message(Optimizer_status s) {
+  switch (s) {
+  case Optimizer_status::OK:
+    return "success";
+  case Optimizer_status::INVALID_TRIANGULATION:
+    return "invalid triangulation";
+  case Optimizer_status::NO_BOUNDARY:
+    return "the triangulation has no boundary";
+  case Optimizer_status::MULTIPLE_BOUNDARIES:
+    return "the triangulation has more than one boundary loop";
+  case Optimizer_status::BORDER_TOO_SHORT:
+    return "the boundary is too short";
+  case Optimizer_status::UNCONSTRAINED_VERTEX:
+    return "a free vertex touches only degenerate triangles";
+  case Optimizer_status::BAD_INITIAL_UV:
+    return "invalid initial UV map";
+  case Optimizer_status::INITIAL_UV_INVERTED:
+    return "the initial UV map has an inverted or degenerate triangle";
+  case Optimizer_status::SOLVER_FAILED:
+    return "the sparse linear solver failed";
+  case Optimizer_status::NOT_INJECTIVE:
+    return "the embedding is not injective";
+  case Optimizer_status::NON_FINITE_ENERGY:
+    return "the energy is not finite";
+  case Optimizer_status::UNSUPPORTED_ENERGY:
+    return "no optimizer for this energy";
+  case Optimizer_status::INVALID_OPTION:
+    return "invalid option";
+  }
+  return "unknown status";
+}
+
+inline std::ostream& operator<<(std::ostream& os, Optimizer_status s) {
+  return os << optimizer_status_message(s);
+}
+
+/// \ingroup PkgIntrinsicParameterizationOptimizers
+/// The sparse symmetric positive definite solver used by the optimizers
+/// (see `Sparse_spd_solver`).
+enum class Linear_solver {
+  Automatic,             ///< `Cholmod_simplicial` with `CGAL_IP_HAVE_CHOLMOD`, else Eigen's LDLT
+  Eigen_simplicial_LDLT, ///< `Eigen::SimplicialLDLT` (AMD) through `CGAL::Eigen_solver_traits`
+  Cholmod_simplicial,    ///< CHOLMOD's simplicial LLᵀ (needs `CGAL_IP_HAVE_CHOLMOD`)
+  Cholmod_supernodal     ///< CHOLMOD's supernodal LLᵀ (needs it; pays off with a fast BLAS)
+};
+
+/// \ingroup PkgIntrinsicParameterizationOptimizers
+/// Options of the position optimizers. Every field has a documented
+/// default; the fluent setters return `*this`:
+/// \code
+/// Optimizer_options opt = Optimizer_options().set_max_iterations(50).set_verbose(true);
+/// \endcode
+struct Optimizer_options {
+  /// Iteration cap of the iterative optimizers (projected Newton, ARAP
+  /// local/global). When reached, `Optimizer_result::hit_iteration_cap` is set.
+  int max_iterations = 1000;
+  /// Convergence: stop when the relative energy decrease of an iteration,
+  /// (E_old - E_new) / |E_new|, is at most this, or (Newton) when the
+  /// predicted decrease (half the Newton decrement) is at most this times |E|.
+  double relative_energy_tolerance = 1e-9;
+  /// Convergence: stop when the largest absolute gradient entry over the
+  /// free UV coordinates is at most this (in energy units per UV unit).
+  /// 0 (default) disables the test.
+  double gradient_tolerance = 0;
+  /// The sparse SPD solver.
+  Linear_solver linear_solver = Linear_solver::Automatic;
+  /// Print one line per iteration to `log` (or `std::cout` when `log` is null).
+  bool verbose = false;
+  std::ostream* log = nullptr;
+
+  /// Fixed-boundary methods (harmonic, Tutte): the boundary is placed on
+  /// this circle by arc length, starting at the smallest-index boundary
+  /// vertex and following the border halfedges at decreasing angle, which
+  /// is CGAL's `Circular_border_arc_length_parameterizer_3` convention
+  /// (centre (0.5, 0.5), radius 0.5): UV triangles come out counterclockwise.
+  Eigen::Vector2d circle_center = Eigen::Vector2d(0.5, 0.5);
+  double circle_radius = 0.5;
+  /// Tutte: every boundary edge takes at least this fraction of the mean
+  /// boundary edge's share of the circle, so that zero-length boundary edges
+  /// (e.g. a pole cut open into a chain of coincident vertices) still give
+  /// distinct points on the circle, as injectivity requires. Only edges
+  /// shorter than this fraction of the mean boundary edge are affected.
+  double tutte_min_boundary_spacing = 0.01;
+
+  /// Conformal: the two pinned vertices (vertex indices; both on the
+  /// boundary is customary). -1 (default): two boundary vertices far apart,
+  /// found by a double sweep of Dijkstra's algorithm over the intrinsic
+  /// edge graph.
+  std::array<long, 2> conformal_pins = {{-1, -1}};
+  /// Conformal: after the solve, scale the map about the first pin so that
+  /// its UV area equals the surface area (the reported energy, divided by
+  /// the UV area, does not change; the raw one is then in surface units).
+  bool normalize_conformal_area = true;
+
+  /// Projected Newton: the initial trial step is
+  /// min(1, max_step_fraction · t_flip), t_flip the smallest step at which
+  /// some UV triangle degenerates.
+  double max_step_fraction = 0.8;
+  /// Projected Newton: Armijo sufficient-decrease constant.
+  double armijo_constant = 1e-4;
+  /// Projected Newton: each diagonal entry H_ii of the assembled PSD Hessian
+  /// gets `newton_regularization · max(H_ii, 1e-6 · trace(H) / dim)` added,
+  /// which removes the translation (and, where the twist modes are clamped,
+  /// the rotation) null space; the regularization is increased 100-fold, up
+  /// to five times, if the factorization still fails.
+  double newton_regularization = 1e-9;
+  /// Projected Newton: near convergence (a full step predicting a relative
+  /// decrease below 1e-3), try the unprojected Hessian first and keep it
+  /// when it is positive definite and gives a descent direction. Clamping
+  /// the per-triangle eigenvalues makes projected Newton converge only
+  /// linearly where some triangles are locally non-convex (e.g. compressed
+  /// symmetric Dirichlet triangles); the sum is still convex near a strict
+  /// minimum, and the exact Hessian restores quadratic convergence.
+  bool newton_exact_hessian_near_convergence = true;
+  /// Projected Newton: after a full step accepted at once, try 2, 4 and 8
+  /// times the step (below `max_step_fraction` · t_flip) while the energy
+  /// keeps decreasing.
+  bool newton_extrapolation = true;
+  /// Projected Newton / ARAP without an initial UV map: the Tutte start is
+  /// scaled about the circle centre so that its UV area equals the surface
+  /// area (SD and ARAP are not scale invariant).
+  bool normalize_start_area = true;
+
+  Optimizer_options& set_max_iterations(int n) { max_iterations = n; return *this; }
+  Optimizer_options& set_relative_energy_tolerance(double t) {
+    relative_energy_tolerance = t;
+    return *this;
+  }
+  Optimizer_options& set_gradient_tolerance(double t) { gradient_tolerance = t; return *this; }
+  Optimizer_options& set_linear_solver(Linear_solver s) { linear_solver = s; return *this; }
+  Optimizer_options& set_verbose(bool v, std::ostream* os = nullptr) {
+    verbose = v;
+    log = os;
+    return *this;
+  }
+  Optimizer_options& set_circle(const Eigen::Vector2d& center, double radius) {
+    circle_center = center;
+    circle_radius = radius;
+    return *this;
+  }
+  Optimizer_options& set_tutte_min_boundary_spacing(double f) {
+    tutte_min_boundary_spacing = f;
+    return *this;
+  }
+  Optimizer_options& set_conformal_pins(long a, long b) {
+    conformal_pins = {{a, b}};
+    return *this;
+  }
+  Optimizer_options& set_normalize_conformal_area(bool b) {
+    normalize_conformal_area = b;
+    return *this;
+  }
+  Optimizer_options& set_max_step_fraction(double f) { max_step_fraction = f; return *this; }
+  Optimizer_options& set_armijo_constant(double c) { armijo_constant = c; return *this; }
+  Optimizer_options& set_newton_regularization(double r) {
+    newton_regularization = r;
+    return *this;
+  }
+  Optimizer_options& set_normalize_start_area(bool b) { normalize_start_area = b; return *this; }
+  Optimizer_options& set_newton_exact_hessian_near_convergence(bool b) {
+    newton_exact_hessian_near_convergence = b;
+    return *this;
+  }
+};
+
+/// \ingroup PkgIntrinsicParameterizationOptimizers
+/// What a position optimizer reports.
+struct Optimizer_result {
+  Optimizer_status status = Optimizer_status::OK;
+  /// Detail of the status (names the offending vertex or face on failure;
+  /// `optimizer_status_message(status)` is the generic text), or a remark
+  /// on success (e.g. why an iteration stopped).
+  std::string message;
+  /// Raw energy sum_t area_t · D(J_t) at the result (NaN on failure).
+  double energy = std::numeric_limits<double>::quiet_NaN();
+  /// Energy in the paper's reporting convention (raw, or raw / UV area for
+  /// energies with `report_divided_by_uv_area`).
+  double reported_energy = std::numeric_limits<double>::quiet_NaN();
+  /// Signed UV area sum_t area_t · det J_t (nondegenerate triangles).
+  double uv_area = std::numeric_limits<double>::quiet_NaN();
+  /// Accepted iterations (1 for a direct solve, 0 if the start was already converged).
+  int iterations = 0;
+  /// A convergence criterion was met (direct solves: the solve succeeded).
+  bool converged = false;
+  /// The iteration cap was reached before convergence.
+  bool hit_iteration_cap = false;
+  /// Wall-clock seconds.
+  double seconds = 0;
+  /// UV triangles that are not positively oriented at the result (exact test).
+  std::size_t inverted_triangles = 0;
+  /// Raw energy at the start and after each iteration (iterative methods).
+  std::vector<double> energy_history;
+
+  bool ok() const { return status == Optimizer_status::OK; }
+};
+
+} // namespace Intrinsic_parameterization
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_OPTIMIZER_OPTIONS_H

@@ -1,0 +1,232 @@
+// Copyright (c) 2026 Intrinsic_parameterization contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Sparse symmetric positive definite solves for the position optimizers,
+// through CGAL's solver traits (CGAL::Eigen_solver_traits) so that a user can
+// plug another Eigen-compatible factorization. Unlike the traits' own
+// `linear_solver()`, which recomputes everything per call, the symbolic
+// analysis (ordering, elimination tree) and the numeric factorization are
+// separate steps: Newton refactorizes a matrix of fixed pattern every
+// iteration, ARAP factorizes once and solves many times, and a flip pass
+// that keeps the pattern can reuse the analysis. Eigen's SimplicialLDLT is
+// always available; CHOLMOD's Cholesky when CGAL_IP_HAVE_CHOLMOD is defined
+// (the CMake target ip_internal_flags does so when it finds it). Measured on
+// the 52k x 52k Newton matrix of libigl_face with Debian's reference BLAS:
+// CHOLMOD simplicial with METIS ordering 0.16-0.20 s per factorization,
+// CHOLMOD supernodal 0.22-0.31 s (it needs an optimized BLAS to pay off),
+// Eigen's SimplicialLDLT (AMD) 0.30 s.
+
+#ifndef CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_LINEAR_SOLVER_H
+#define CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_LINEAR_SOLVER_H
+
+#include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_options.h>
+
+#include <CGAL/Eigen_matrix.h>
+#include <CGAL/Eigen_solver_traits.h>
+
+#include <Eigen/Core>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#ifdef CGAL_IP_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
+
+#include <cmath>
+#include <ostream>
+#include <string>
+
+namespace CGAL {
+namespace Intrinsic_parameterization {
+
+/// \ingroup PkgIntrinsicParameterizationOptimizers
+/// The sparse matrix type of the optimizers (column-major, `double`), the
+/// Eigen type behind `CGAL::Eigen_sparse_matrix<double>`.
+typedef CGAL::Eigen_sparse_matrix<double>::EigenType Sparse_matrix;
+
+/// Solver traits of Eigen's simplicial LDLT (always available).
+typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Sparse_matrix>> Eigen_LDLT_solver_traits;
+#ifdef CGAL_IP_HAVE_CHOLMOD
+/// Solver traits of CHOLMOD's Cholesky factorization (with
+/// `CGAL_IP_HAVE_CHOLMOD`); simplicial or supernodal, and the ordering, are
+/// set on `solver().cholmod()`.
+typedef CGAL::Eigen_solver_traits<Eigen::CholmodDecomposition<Sparse_matrix>>
+    Cholmod_solver_traits;
+#endif
+
+/// Whether the solver `s` is compiled in (`Automatic` always is).
+inline bool is_linear_solver_available(Linear_solver s) {
+#ifdef CGAL_IP_HAVE_CHOLMOD
+  (void)s;
+  return true;
+#else
+  return s == Linear_solver::Automatic || s == Linear_solver::Eigen_simplicial_LDLT;
+#endif
+}
+
+/// The solver `Automatic` (or an unavailable choice) stands for.
+inline Linear_solver resolve_linear_solver(Linear_solver s) {
+#ifdef CGAL_IP_HAVE_CHOLMOD
+  return s == Linear_solver::Automatic ? Linear_solver::Cholmod_simplicial : s;
+#else
+  (void)s;
+  return Linear_solver::Eigen_simplicial_LDLT;
+#endif
+}
+
+inline const char* linear_solver_name(Linear_solver s) {
+  switch (s) {
+  case Linear_solver::Automatic:
+    return "automatic";
+  case Linear_solver::Eigen_simplicial_LDLT:
+    return "eigen_simplicial_ldlt";
+  case Linear_solver::Cholmod_simplicial:
+    return "cholmod_simplicial";
+  case Linear_solver::Cholmod_supernodal:
+    return "cholmod_supernodal";
+  }
+  return "unknown";
+}
+
+inline std::ostream& operator<<(std::ostream& os, Linear_solver s) {
+  return os << linear_solver_name(s);
+}
+
+namespace internal {
+
+// A factorization succeeded *and* the matrix is positive definite: an LDLT
+// accepts indefinite matrices, so its pivots are checked.
+template <class EigenSolver>
+bool factorization_is_spd(const EigenSolver& s) {
+  return s.info() == Eigen::Success;
+}
+inline bool factorization_is_spd(const Eigen::SimplicialLDLT<Sparse_matrix>& s) {
+  return s.info() == Eigen::Success && s.vectorD().size() > 0 && s.vectorD().minCoeff() > 0;
+}
+#ifdef CGAL_IP_HAVE_CHOLMOD
+// CHOLMOD's simplicial LDLᵀ accepts negative pivots; the log-determinant
+// (a sum of log D_ii, or of 2 log L_ii) is finite only for positive ones.
+inline bool factorization_is_spd(const Eigen::CholmodDecomposition<Sparse_matrix>& s) {
+  return s.info() == Eigen::Success && std::isfinite(s.logDeterminant());
+}
+#endif
+
+} // namespace internal
+
+/// \ingroup PkgIntrinsicParameterizationOptimizers
+/// A sparse SPD factorization with separate symbolic analysis and numeric
+/// factorization, wrapping a CGAL solver traits class whose `solver()` is
+/// an Eigen sparse direct solver (with `analyzePattern()`, `factorize()`,
+/// `solve()`, `info()`), e.g. `Eigen_LDLT_solver_traits`.
+///
+/// \tparam SolverTraits e.g. `CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Sparse_matrix>>`.
+template <class SolverTraits>
+class Sparse_spd_factorization {
+ public:
+  typedef SolverTraits Solver_traits;
+
+  /// The wrapped traits (e.g. to tune the Eigen solver).
+  Solver_traits& solver_traits() { return m_traits; }
+
+  /// Symbolic analysis of the pattern of `A` (lower triangle used; the
+  /// matrix may store both triangles). Valid for every later `factorize()`
+  /// of a matrix with the same pattern.
+  bool analyze_pattern(const Sparse_matrix& A) {
+    m_traits.solver().analyzePattern(A);
+    m_analyzed = m_traits.solver().info() == Eigen::Success;
+    m_factorized = false;
+    m_n = A.rows();
+    return m_analyzed;
+  }
+  /// Numeric factorization of `A` (same pattern as the analysed one).
+  /// False if it fails or `A` is not positive definite.
+  bool factorize(const Sparse_matrix& A) {
+    if (!m_analyzed || A.rows() != m_n) return false;
+    m_traits.solver().factorize(A);
+    m_factorized = internal::factorization_is_spd(m_traits.solver());
+    return m_factorized;
+  }
+  /// `analyze_pattern(A) && factorize(A)`.
+  bool compute(const Sparse_matrix& A) { return analyze_pattern(A) && factorize(A); }
+  /// X = A⁻¹ B for the factorized A (any number of columns). False on
+  /// failure or a non-finite result.
+  bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) {
+    if (!m_factorized || B.rows() != m_n) return false;
+    X = m_traits.solver().solve(B);
+    return m_traits.solver().info() == Eigen::Success && X.allFinite();
+  }
+  bool is_analyzed() const { return m_analyzed; }
+  bool is_factorized() const { return m_factorized; }
+
+ private:
+  Solver_traits m_traits;
+  bool m_analyzed = false, m_factorized = false;
+  Eigen::Index m_n = -1;
+};
+
+/// \ingroup PkgIntrinsicParameterizationOptimizers
+/// The run-time choice between the built-in SPD factorizations
+/// (`Linear_solver`); the API of `Sparse_spd_factorization`. A choice that
+/// is not compiled in falls back to Eigen's simplicial LDLT (see `kind()`).
+/// With `many_factorizations` (Newton), CHOLMOD orders by nested dissection
+/// (CHOLMOD_NESDIS: METIS + constrained AMD), whose analysis is slower but whose factor is sparser; otherwise
+/// (one factorization, e.g. a harmonic map) by AMD.
+class Sparse_spd_solver {
+ public:
+  explicit Sparse_spd_solver(Linear_solver s = Linear_solver::Automatic,
+                             bool many_factorizations = false)
+      : m_kind(resolve_linear_solver(s)) {
+#ifdef CGAL_IP_HAVE_CHOLMOD
+    cholmod_common& c = m_cholmod.solver_traits().solver().cholmod();
+    c.nmethods = 1;
+    c.method[0].ordering = many_factorizations ? CHOLMOD_NESDIS : CHOLMOD_AMD;
+    c.supernodal = m_kind == Linear_solver::Cholmod_supernodal ? CHOLMOD_SUPERNODAL
+                                                              : CHOLMOD_SIMPLICIAL;
+    c.print = 0; // a matrix that is not positive definite is reported by the return value
+#else
+    (void)many_factorizations;
+#endif
+  }
+
+  /// The solver actually used.
+  Linear_solver kind() const { return m_kind; }
+
+  bool analyze_pattern(const Sparse_matrix& A) {
+#ifdef CGAL_IP_HAVE_CHOLMOD
+    if (is_cholmod()) return m_cholmod.analyze_pattern(A);
+#endif
+    return m_ldlt.analyze_pattern(A);
+  }
+  bool factorize(const Sparse_matrix& A) {
+#ifdef CGAL_IP_HAVE_CHOLMOD
+    if (is_cholmod()) return m_cholmod.factorize(A);
+#endif
+    return m_ldlt.factorize(A);
+  }
+  bool compute(const Sparse_matrix& A) { return analyze_pattern(A) && factorize(A); }
+  bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) {
+#ifdef CGAL_IP_HAVE_CHOLMOD
+    if (is_cholmod()) return m_cholmod.solve(B, X);
+#endif
+    return m_ldlt.solve(B, X);
+  }
+  bool is_analyzed() const {
+#ifdef CGAL_IP_HAVE_CHOLMOD
+    if (is_cholmod()) return m_cholmod.is_analyzed();
+#endif
+    return m_ldlt.is_analyzed();
+  }
+
+ private:
+  bool is_cholmod() const { return m_kind != Linear_solver::Eigen_simplicial_LDLT; }
+
+  Linear_solver m_kind;
+  Sparse_spd_factorization<Eigen_LDLT_solver_traits> m_ldlt;
+#ifdef CGAL_IP_HAVE_CHOLMOD
+  Sparse_spd_factorization<Cholmod_solver_traits> m_cholmod;
+#endif
+};
+
+} // namespace Intrinsic_parameterization
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_LINEAR_SOLVER_H

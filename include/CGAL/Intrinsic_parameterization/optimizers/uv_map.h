@@ -1,0 +1,262 @@
+// Copyright (c) 2026 Intrinsic_parameterization contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The UV map of an intrinsic triangulation and what every optimizer needs to
+// read it: storage (one Eigen::Vector2d per vertex index), the boundary loop
+// in order and its placement on a circle by arc length, the total energy of
+// a map for any DistortionEnergy (raw and in the paper's reporting
+// convention) and its gradient, and the exact count of UV triangles that are
+// not positively oriented (CGAL::Epick's orientation is exact on doubles).
+// Everything is computed from edge lengths and UVs, never from 3D positions.
+
+#ifndef CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_UV_MAP_H
+#define CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_UV_MAP_H
+
+#include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
+#include <CGAL/Intrinsic_parameterization/energies/triangle_energy.h>
+#include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_options.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_parameterization {
+
+/// \ingroup PkgIntrinsicParameterizationOptimizers
+/// UV coordinates indexed by vertex index (`uv[v.idx()]`; vertex i of an
+/// `Intrinsic_triangulation` is the i-th input vertex).
+typedef std::vector<Eigen::Vector2d> UV_map;
+
+/// \ingroup PkgIntrinsicParameterizationOptimizers
+/// The vertex indices of the (single) boundary loop of `tr`, starting at the
+/// smallest boundary vertex index and following the border halfedges (the
+/// order of CGAL's `halfedges_around_face` on a border halfedge, i.e.
+/// clockwise seen from the counterclockwise faces). Empty when `tr` has no
+/// boundary or more than one boundary loop; then `status`, if given, says which.
+template <class GT>
+std::vector<std::size_t> boundary_loop(const Intrinsic_triangulation<GT>& tr,
+                                       Optimizer_status* status = nullptr) {
+  typedef typename Intrinsic_triangulation<GT>::halfedge_descriptor halfedge_descriptor;
+  const auto& m = tr.mesh();
+  std::size_t n_border = 0;
+  halfedge_descriptor start;
+  bool found = false;
+  for (halfedge_descriptor h : m.halfedges()) {
+    if (!m.is_border(h)) continue;
+    ++n_border;
+    if (!found || m.source(h).idx() < m.source(start).idx()) {
+      start = h;
+      found = true;
+    }
+  }
+  std::vector<std::size_t> loop;
+  if (status) *status = Optimizer_status::OK;
+  if (!found) {
+    if (status) *status = Optimizer_status::NO_BOUNDARY;
+    return loop;
+  }
+  halfedge_descriptor h = start;
+  do {
+    loop.push_back(m.source(h).idx());
+    h = m.next(h);
+  } while (h != start && loop.size() <= n_border);
+  if (loop.size() != n_border) {
+    if (status) *status = Optimizer_status::MULTIPLE_BOUNDARIES;
+    loop.clear();
+  }
+  return loop;
+}
+
+/// \ingroup PkgIntrinsicParameterizationOptimizers
+/// Places the vertices of `loop` (as returned by `boundary_loop()`) on the
+/// circle of centre `center` and radius `radius`, at angles -2π s/L, s the
+/// arc length from `loop[0]` along the boundary edges and L the boundary
+/// length (CGAL's `Circular_border_arc_length_parameterizer_3` convention).
+/// With `min_spacing` > 0, every boundary edge counts as at least
+/// `min_spacing` · L / (number of boundary edges) long, so that zero-length
+/// boundary edges still give distinct points. `uv` must have one entry per
+/// vertex. Returns false, changing nothing, if L is zero or not finite.
+template <class GT>
+bool place_boundary_on_circle(const Intrinsic_triangulation<GT>& tr,
+                              const std::vector<std::size_t>& loop,
+                              const Eigen::Vector2d& center, double radius, UV_map& uv,
+                              double min_spacing = 0) {
+  if (loop.empty()) return false;
+  const auto& m = tr.mesh();
+  std::vector<double> s(loop.size() + 1, 0.0);
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const auto a = tr.vertex(loop[i]), b = tr.vertex(loop[(i + 1) % loop.size()]);
+    const auto h = m.halfedge(a, b);
+    if (h == m.null_halfedge()) return false;
+    s[i + 1] = s[i] + tr.length(h);
+  }
+  double L = s.back();
+  if (!(L > 0) || !std::isfinite(L)) return false;
+  if (min_spacing > 0) {
+    const double floor = min_spacing * L / static_cast<double>(loop.size());
+    std::vector<double> t(s.size(), 0.0);
+    for (std::size_t i = 0; i + 1 < s.size(); ++i) t[i + 1] = t[i] + std::max(s[i + 1] - s[i], floor);
+    s.swap(t);
+    L = s.back();
+  }
+  const double pi = 3.14159265358979323846;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const double angle = -s[i] * (2.0 * pi / L);
+    uv[loop[i]] = center + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+  }
+  return true;
+}
+
+/// \ingroup PkgIntrinsicParameterizationOptimizers
+/// How many UV triangles are not positively oriented, decided exactly with
+/// `CGAL::Epick::Orientation_2` on the double coordinates.
+struct Orientation_count {
+  std::size_t inverted = 0;   ///< clockwise UV triangles
+  std::size_t degenerate = 0; ///< UV triangles with collinear corners
+  /// Index of the first face counted (or `npos`).
+  std::size_t first_bad_face = static_cast<std::size_t>(-1);
+  std::size_t not_positive() const { return inverted + degenerate; }
+};
+
+/// \ingroup PkgIntrinsicParameterizationOptimizers
+/// Counts the faces of `tr` whose UV triangle (corners in face order) is
+/// clockwise or degenerate, exactly.
+template <class GT>
+Orientation_count count_inverted_triangles(const Intrinsic_triangulation<GT>& tr,
+                                           const UV_map& uv) {
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+  typedef K::Point_2 P;
+  const K::Orientation_2 orientation = K().orientation_2_object();
+  const auto& m = tr.mesh();
+  Orientation_count c;
+  for (auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    const Eigen::Vector2d& a = uv[m.source(h).idx()];
+    const Eigen::Vector2d& b = uv[m.target(h).idx()];
+    const Eigen::Vector2d& d = uv[m.target(m.next(h)).idx()];
+    const CGAL::Orientation o = orientation(P(a.x(), a.y()), P(b.x(), b.y()), P(d.x(), d.y()));
+    if (o == CGAL::POSITIVE) continue;
+    if (o == CGAL::NEGATIVE)
+      ++c.inverted;
+    else
+      ++c.degenerate;
+    if (c.first_bad_face == static_cast<std::size_t>(-1)) c.first_bad_face = f.idx();
+  }
+  return c;
+}
+
+/// \ingroup PkgIntrinsicParameterizationOptimizers
+/// The energy of a UV map: raw sum of area · D(J), the signed UV area
+/// sum of area · det J (over nondegenerate triangles), and the reported value
+/// (raw / UV area for energies with `report_divided_by_uv_area`, else raw).
+struct Energy_value {
+  double raw = 0;
+  double uv_area = 0;
+  double reported = 0;
+};
+
+namespace internal {
+
+/// A face of the triangulation as the optimizers see it: its three vertex
+/// indices (corner order of `halfedge(f)`) and its rest geometry.
+struct Face_data {
+  std::array<int, 3> v;
+  Rest_triangle rest;
+};
+
+/// The faces of `tr` in face-index order (precondition: no removed faces).
+template <class GT>
+std::vector<Face_data> face_data(const Intrinsic_triangulation<GT>& tr) {
+  const auto& m = tr.mesh();
+  std::vector<Face_data> faces(m.number_of_faces());
+  for (auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    Face_data& d = faces[f.idx()];
+    d.v = {{static_cast<int>(m.source(h).idx()), static_cast<int>(m.target(h).idx()),
+            static_cast<int>(m.target(m.next(h)).idx())}};
+    const std::array<double, 3> L = tr.face_lengths(h);
+    d.rest = Rest_triangle(L[0], L[1], L[2]);
+  }
+  return faces;
+}
+
+template <class DistortionEnergy>
+double reported_energy(double raw, double uv_area) {
+  return DistortionEnergy::report_divided_by_uv_area ? raw / uv_area : raw;
+}
+
+template <class DistortionEnergy>
+Energy_value evaluate_energy(const DistortionEnergy& energy, const std::vector<Face_data>& faces,
+                             const UV_map& uv) {
+  Energy_value e;
+  for (const Face_data& f : faces) {
+    const Eigen::Vector2d &a = uv[f.v[0]], &b = uv[f.v[1]], &c = uv[f.v[2]];
+    e.raw += triangle_energy(energy, f.rest, a, b, c);
+    e.uv_area += triangle_uv_area(f.rest, a, b, c);
+  }
+  e.reported = reported_energy<DistortionEnergy>(e.raw, e.uv_area);
+  return e;
+}
+
+/// Raw energy only (+infinity as soon as a barrier triangle is infinite).
+template <class DistortionEnergy>
+double raw_energy(const DistortionEnergy& energy, const std::vector<Face_data>& faces,
+                  const UV_map& uv) {
+  double E = 0;
+  for (const Face_data& f : faces) E += triangle_energy(energy, f.rest, uv[f.v[0]], uv[f.v[1]],
+                                                        uv[f.v[2]]);
+  return E;
+}
+
+template <class DistortionEnergy>
+Eigen::VectorXd energy_gradient(const DistortionEnergy& energy,
+                                const std::vector<Face_data>& faces, const UV_map& uv) {
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(2 * static_cast<Eigen::Index>(uv.size()));
+  for (const Face_data& f : faces) {
+    const Eigen::Matrix<double, 6, 1> gf =
+        triangle_energy_gradient(energy, f.rest, uv[f.v[0]], uv[f.v[1]], uv[f.v[2]]);
+    for (int a = 0; a < 3; ++a) g.segment<2>(2 * f.v[a]) += gf.segment<2>(2 * a);
+  }
+  return g;
+}
+
+inline bool all_finite(const UV_map& uv) {
+  for (const Eigen::Vector2d& p : uv)
+    if (!p.allFinite()) return false;
+  return true;
+}
+
+} // namespace internal
+
+/// \ingroup PkgIntrinsicParameterizationOptimizers
+/// The energy of the UV map `uv` on `tr` (see `Energy_value`). `uv` must
+/// have one entry per vertex.
+template <class DistortionEnergy, class GT>
+Energy_value evaluate_energy(const DistortionEnergy& energy, const Intrinsic_triangulation<GT>& tr,
+                             const UV_map& uv) {
+  return internal::evaluate_energy(energy, internal::face_data(tr), uv);
+}
+
+/// \ingroup PkgIntrinsicParameterizationOptimizers
+/// Gradient of the raw energy with respect to the UVs, of size
+/// 2 · number_of_vertices, ordered (u_0.x, u_0.y, u_1.x, ...). Zero
+/// contributions from degenerate or (barrier) inverted triangles.
+template <class DistortionEnergy, class GT>
+Eigen::VectorXd energy_gradient(const DistortionEnergy& energy,
+                                const Intrinsic_triangulation<GT>& tr, const UV_map& uv) {
+  return internal::energy_gradient(energy, internal::face_data(tr), uv);
+}
+
+} // namespace Intrinsic_parameterization
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_UV_MAP_H

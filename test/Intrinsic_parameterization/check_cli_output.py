@@ -1,0 +1,191 @@
+#!/usr/bin/python3
+"""Runs the intrinsic_parameterize tool once and checks what it did.
+
+usage: check_cli_output.py --tool TOOL --evaluator uv_energy.py --expect-code N
+                           [--output DIR] [--expect-stderr REGEX] [--expect-no-worse]
+                           -- TOOL_ARGUMENTS...
+
+With --output DIR, DIR is removed first and `--output DIR` is appended to the
+tool's arguments. Checks:
+  - the exit code is N; a nonzero code comes with a message on stderr
+    (matching REGEX if given);
+  - on success: stats.json is strict JSON (no NaN/Infinity), status "ok",
+    every file it lists exists and is non-empty, the required files are
+    there; uv_energy.py on DIR/uv.obj gives stats.json's "uv_obj_energy"
+    within 1e-9 relative, and also "energy" when "uv_obj_exact" (no flip,
+    or uv.obj is the common subdivision); V, F, the surface area and the
+    inverted-triangle count agree with the evaluator; --no-flips runs made
+    no flip; the baseline's relative energy is energy / baseline energy;
+    with --expect-no-worse the energy is not above the baseline's.
+Prints what it checked; exits 0 when every check passed, 1 otherwise.
+"""
+import argparse
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+REL_TOL = 1e-9
+ENERGY_KEYS = {"harmonic": "harmonic", "conformal": "conformal",
+               "symmetric_dirichlet": "symmetric_dirichlet", "arap": "arap"}
+
+failures = []
+
+
+def check(ok, what):
+    print(("ok:   " if ok else "FAIL: ") + what)
+    if not ok:
+        failures.append(what)
+    return ok
+
+
+def reject_constant(name):
+    raise ValueError("non-standard JSON constant " + name)
+
+
+def close(a, b, tol=REL_TOL):
+    """a, b: floats or None (None, inf: not finite). Equal within tol relative."""
+    fa = a is not None and math.isfinite(a)
+    fb = b is not None and math.isfinite(b)
+    if not fa or not fb:
+        return fa == fb
+    return abs(a - b) <= tol * max(abs(a), abs(b), 1e-300)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--tool", required=True)
+    ap.add_argument("--evaluator", required=True)
+    ap.add_argument("--expect-code", type=int, required=True)
+    ap.add_argument("--output")
+    ap.add_argument("--expect-stderr")
+    ap.add_argument("--expect-no-worse", action="store_true")
+    ap.add_argument("args", nargs=argparse.REMAINDER)
+    a = ap.parse_args()
+    args = a.args[1:] if a.args and a.args[0] == "--" else a.args
+    if a.output:
+        shutil.rmtree(a.output, ignore_errors=True)
+        args = args + ["--output", a.output]
+
+    cmd = [a.tool] + args
+    print("run: " + " ".join(cmd))
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True, timeout=600)
+    sys.stdout.write(p.stdout)
+    sys.stdout.write(p.stderr)
+    check(p.returncode == a.expect_code,
+          "exit code %d (expected %d)" % (p.returncode, a.expect_code))
+    if a.expect_code != 0:
+        check(p.stderr.strip() != "", "a message on stderr")
+        if a.expect_stderr:
+            check(re.search(a.expect_stderr, p.stderr) is not None,
+                  "stderr matches /%s/" % a.expect_stderr)
+        return finish()
+    if p.returncode != 0 or not a.output:
+        return finish()
+
+    out = a.output
+    stats_path = os.path.join(out, "stats.json")
+    if not check(os.path.isfile(stats_path), "stats.json exists"):
+        return finish()
+    try:
+        with open(stats_path) as f:
+            stats = json.load(f, parse_constant=reject_constant)
+    except ValueError as e:
+        check(False, "stats.json is valid strict JSON (%s)" % e)
+        return finish()
+    check(True, "stats.json is valid strict JSON")
+    check(stats.get("status") == "ok", "status is ok (%r)" % stats.get("status"))
+
+    files = stats.get("files", [])
+    required = ["uv.obj", "uv.mtl", "layout.svg", "stats.json"]
+    if stats.get("intrinsic_triangulation", {}).get("differs_from_input"):
+        required += ["intrinsic.obj", "intrinsic_lengths.txt"]
+    for name in required:
+        check(name in files, "stats.json lists " + name)
+    for name in files:
+        path = os.path.join(out, name)
+        check(os.path.isfile(path) and os.path.getsize(path) > 0, name + " exists, non-empty")
+
+    ev_run = subprocess.run(["/usr/bin/python3" if os.path.exists("/usr/bin/python3")
+                             else sys.executable, a.evaluator, os.path.join(out, "uv.obj")],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            universal_newlines=True, timeout=600)
+    if not check(ev_run.returncode == 0, "uv_energy.py runs on uv.obj"):
+        sys.stdout.write(ev_run.stderr)
+        return finish()
+    ev = json.loads(ev_run.stdout)  # may contain Infinity (symmetric Dirichlet)
+    key = ENERGY_KEYS.get(stats.get("energy_name"))
+    if not check(key is not None, "known energy name %r" % stats.get("energy_name")):
+        return finish()
+    e_file = ev.get(key)
+    check(close(stats.get("uv_obj_energy"), e_file),
+          "uv_obj_energy %r == uv_energy.py %s %r (1e-9 rel)" % (stats.get("uv_obj_energy"),
+                                                                 key, e_file))
+    if stats.get("uv_obj_exact"):
+        check(close(stats.get("energy"), e_file),
+              "energy %r == uv_energy.py %s %r (1e-9 rel)" % (stats.get("energy"), key, e_file))
+        inv = stats.get("inverted_triangles", -1) + stats.get("degenerate_uv_triangles", 0)
+        check(inv == ev["inverted"] + ev["degenerate_uv"],
+              "inverted+degenerate UV triangles %d == evaluator's %d"
+              % (inv, ev["inverted"] + ev["degenerate_uv"]))
+    else:
+        print("note: uv.obj is the input triangulation with the intrinsic UVs; the "
+              "intrinsic energy %r is checked once uv.obj is the common subdivision"
+              % stats.get("energy"))
+        e = stats.get("energy")
+        check(e is not None and math.isfinite(e), "energy is finite")
+    check(stats.get("V") == ev["vertices"], "V %r == evaluator's %r" % (stats.get("V"),
+                                                                       ev["vertices"]))
+    if not stats.get("uv_obj_is_common_subdivision"):
+        check(stats.get("F") == ev["faces"], "F %r == evaluator's %r" % (stats.get("F"),
+                                                                        ev["faces"]))
+    check(close(stats["input"]["surface_area"], ev["area_3d"]),
+          "surface area %r == evaluator's %r" % (stats["input"]["surface_area"], ev["area_3d"]))
+
+    sec = stats.get("seconds", {})
+    for k in ["load", "validation", "positions", "flips", "export", "total"]:
+        v = sec.get(k)
+        check(isinstance(v, (int, float)) and math.isfinite(v) and v >= 0,
+              "seconds.%s = %r is a time" % (k, v))
+    records = stats.get("outer_iterations", [])
+    check(len(records) == stats["iterations"]["outer"] and len(records) >= 1,
+          "%d outer-iteration records" % len(records))
+    check(sum(r["flips"] for r in records) == stats["flips"]["total"],
+          "flips per record sum to the total")
+    raw = [x for r in records for x in (r["raw_energy_after_positions"],
+                                        r["raw_energy_after_flips"])]
+    if stats["options"]["initial_triangulation"] == "input" and None not in raw:
+        mono = all(raw[i + 1] <= raw[i] * (1 + 1e-12) + 1e-300 for i in range(len(raw) - 1))
+        check(mono or key == "conformal", "raw energy non-increasing along the records")
+    if not stats["options"]["flips"]:
+        check(stats["flips"]["total"] == 0 and len(records) == 1, "--no-flips: no flip")
+
+    if "baseline" in stats:
+        b = stats["baseline"]
+        check(b.get("status") == "ok", "baseline status ok")
+        check(close(stats.get("relative_energy"), stats["energy"] / b["energy"], 1e-12),
+              "relative_energy %r == energy / baseline energy" % stats.get("relative_energy"))
+        rt = stats.get("relative_time")
+        check(rt is not None and rt > 0, "relative_time %r > 0" % rt)
+        if a.expect_no_worse:
+            check(stats["energy"] <= b["energy"] * (1 + 1e-9),
+                  "energy %r <= baseline %r" % (stats["energy"], b["energy"]))
+        if not stats["options"]["flips"] and stats["options"]["initial_triangulation"] == "input":
+            check(close(stats["energy"], b["energy"]), "--no-flips equals the baseline")
+    return finish()
+
+
+def finish():
+    if failures:
+        print("%d check(s) failed" % len(failures))
+        return 1
+    print("all checks passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

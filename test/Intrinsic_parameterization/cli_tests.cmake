@@ -1,0 +1,181 @@
+# Tests of the command-line tool `intrinsic_parameterize` (tools/), to be
+# include()d from test/Intrinsic_parameterization/CMakeLists.txt.
+#
+# Two kinds of test:
+#  - exit-code tests (always): this same file run in CMake script mode
+#    (cmake -P) runs the tool once and checks its exit status, a regular
+#    expression on stderr, and which files exist afterwards;
+#  - output tests (when /usr/bin/python3 with numpy is available):
+#    check_cli_output.py runs the tool and compares stats.json with the
+#    independent evaluator shared/tools/uv_energy.py on DIR/uv.obj (1e-9
+#    relative), checks the listed files, records and baseline figures.
+#
+# Script-mode variables: IP_CLI_EXE, IP_CLI_ARGS ("|"-separated), IP_CLI_EXPECT
+# (exit code), optional IP_CLI_STDERR (regex), IP_CLI_OUTPUT (directory,
+# removed first), IP_CLI_FILES ("|"-separated names that must exist in it),
+# IP_CLI_NO_OUTPUT (the directory must not exist afterwards).
+
+if(CMAKE_SCRIPT_MODE_FILE)
+  if(IP_CLI_OUTPUT)
+    file(REMOVE_RECURSE "${IP_CLI_OUTPUT}")
+  endif()
+  string(REPLACE "|" ";" _args "${IP_CLI_ARGS}")
+  execute_process(COMMAND "${IP_CLI_EXE}" ${_args}
+                  RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _err TIMEOUT 600)
+  message("command: ${IP_CLI_EXE} ${_args}\nexit: ${_rc}\nstdout:\n${_out}\nstderr:\n${_err}")
+  if(NOT "${_rc}" STREQUAL "${IP_CLI_EXPECT}")
+    message(FATAL_ERROR "exit status ${_rc}, expected ${IP_CLI_EXPECT}")
+  endif()
+  if(NOT "${IP_CLI_EXPECT}" STREQUAL "0" AND "${_err}" STREQUAL "")
+    message(FATAL_ERROR "no message on stderr")
+  endif()
+  if(DEFINED IP_CLI_STDERR AND NOT "${_err}" MATCHES "${IP_CLI_STDERR}")
+    message(FATAL_ERROR "stderr does not match /${IP_CLI_STDERR}/")
+  endif()
+  if(IP_CLI_FILES)
+    string(REPLACE "|" ";" _files "${IP_CLI_FILES}")
+    foreach(_f ${_files})
+      if(NOT EXISTS "${IP_CLI_OUTPUT}/${_f}")
+        message(FATAL_ERROR "missing output file ${IP_CLI_OUTPUT}/${_f}")
+      endif()
+    endforeach()
+  endif()
+  if(IP_CLI_NO_OUTPUT AND EXISTS "${IP_CLI_OUTPUT}")
+    message(FATAL_ERROR "${IP_CLI_OUTPUT} was created although the run failed")
+  endif()
+  return()
+endif()
+
+# ---------------------------------------------------------------- include mode
+if(NOT IP_BUILD_TOOLS OR NOT EXISTS ${PROJECT_SOURCE_DIR}/tools/intrinsic_parameterize.cpp)
+  return()
+endif()
+
+set(_ip_cli_script ${CMAKE_CURRENT_LIST_FILE})
+set(_ip_cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli_output)
+set(_ip_cli_mesh ${PROJECT_SOURCE_DIR}/examples/Intrinsic_parameterization/data/nefertiti.off)
+set(_ip_cli_bad ${CMAKE_CURRENT_LIST_DIR}/data/bad)
+
+# ip_cli_expect(NAME EXPECT CODE [STDERR regex] [FILES f...] [NO_OUTPUT] ARGS a...)
+# runs the tool with ARGS (the token @OUT@ is replaced by the test's output
+# directory) and checks the exit code, stderr and files.
+function(ip_cli_expect name)
+  cmake_parse_arguments(A "NO_OUTPUT" "EXPECT;STDERR" "FILES;ARGS" ${ARGN})
+  set(out ${_ip_cli_out}/${name})
+  string(REPLACE "@OUT@" "${out}" args "${A_ARGS}")
+  string(REPLACE ";" "|" args "${args}")
+  string(REPLACE ";" "|" files "${A_FILES}")
+  set(defs -DIP_CLI_EXE=$<TARGET_FILE:intrinsic_parameterize> "-DIP_CLI_ARGS=${args}"
+           -DIP_CLI_EXPECT=${A_EXPECT} -DIP_CLI_OUTPUT=${out})
+  if(DEFINED A_STDERR)
+    list(APPEND defs "-DIP_CLI_STDERR=${A_STDERR}")
+  endif()
+  if(files)
+    list(APPEND defs "-DIP_CLI_FILES=${files}")
+  endif()
+  if(A_NO_OUTPUT)
+    list(APPEND defs -DIP_CLI_NO_OUTPUT=ON)
+  endif()
+  add_test(NAME cli_${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${_ip_cli_script})
+  set_tests_properties(cli_${name} PROPERTIES LABELS "cli")
+endfunction()
+
+# usage errors: exit 2
+ip_cli_expect(help EXPECT 0 ARGS --help)
+ip_cli_expect(usage_no_arguments EXPECT 2 STDERR "missing the input mesh" ARGS)
+ip_cli_expect(usage_no_output EXPECT 2 STDERR "missing --output" ARGS ${_ip_cli_mesh})
+ip_cli_expect(usage_unknown_option EXPECT 2 STDERR "unrecognised option|unknown option"
+              ARGS ${_ip_cli_mesh} --output @OUT@ --frobnicate)
+ip_cli_expect(usage_unknown_energy EXPECT 2 STDERR "unknown energy 'mips'"
+              ARGS ${_ip_cli_mesh} --output @OUT@ --energy mips)
+ip_cli_expect(usage_flips_and_no_flips EXPECT 2 STDERR "exclude each other"
+              ARGS ${_ip_cli_mesh} --output @OUT@ --flips --no-flips)
+ip_cli_expect(usage_negative_seed EXPECT 2 STDERR "--seed expects an integer"
+              ARGS ${_ip_cli_mesh} --output @OUT@ --seed -1)
+ip_cli_expect(usage_zero_max_outer EXPECT 2 STDERR "--max-outer expects an integer"
+              ARGS ${_ip_cli_mesh} --output @OUT@ --max-outer 0)
+ip_cli_expect(usage_bad_tolerance EXPECT 2 STDERR "--tolerance expects"
+              ARGS ${_ip_cli_mesh} --output @OUT@ --tolerance nan)
+ip_cli_expect(usage_two_meshes EXPECT 2 STDERR "expected one input mesh"
+              ARGS ${_ip_cli_mesh} ${_ip_cli_mesh} --output @OUT@)
+
+# bad input: exit 1, the message names the problem, nothing is written
+foreach(case
+    "non_manifold_edge.off;NON_MANIFOLD_EDGE: edge \\(4,5\\)"
+    "multiple_boundaries.off;MULTIPLE_BOUNDARIES"
+    "nonzero_genus.off;NONZERO_GENUS"
+    "no_boundary.off;NO_BOUNDARY"
+    "degenerate_face.off;DEGENERATE_FACE: face 2"
+    "zero_length_edge.off;ZERO_LENGTH_EDGE: edge \\(2,4\\)"
+    "non_finite_coordinate.ply;NON_FINITE_COORDINATE: vertex 3"
+    "invalid_face_index.obj;INVALID_FACE_INDEX: face 1"
+    "empty_file.obj;EMPTY_MESH"
+    "unreadable.off;FILE_UNREADABLE")
+  list(GET case 0 file)
+  list(GET case 1 regex)
+  get_filename_component(stem ${file} NAME_WE)
+  ip_cli_expect(bad_${stem} EXPECT 1 STDERR "${regex}" NO_OUTPUT
+                ARGS ${_ip_cli_bad}/${file} --output @OUT@)
+endforeach()
+ip_cli_expect(bad_missing_file EXPECT 1 STDERR "cannot open" NO_OUTPUT
+              ARGS ${_ip_cli_bad}/does_not_exist.off --output @OUT@)
+# degenerate input accepted on request
+ip_cli_expect(allow_degenerate EXPECT 0 FILES uv.obj stats.json layout.svg
+              ARGS ${_ip_cli_bad}/degenerate_face.off --allow-degenerate --quiet --output @OUT@)
+
+# ---------------------------------------------------------------- output tests (python)
+set(_ip_cli_python /usr/bin/python3)
+set(_ip_cli_have_numpy OFF)
+if(EXISTS ${_ip_cli_python})
+  execute_process(COMMAND ${_ip_cli_python} -c "import numpy"
+                  RESULT_VARIABLE _ip_cli_numpy_rc OUTPUT_QUIET ERROR_QUIET)
+  if(_ip_cli_numpy_rc EQUAL 0)
+    set(_ip_cli_have_numpy ON)
+  endif()
+endif()
+get_filename_component(_ip_cli_uv_energy ${PROJECT_SOURCE_DIR}/../shared/tools/uv_energy.py
+                       ABSOLUTE)
+if(NOT _ip_cli_have_numpy OR NOT EXISTS ${_ip_cli_uv_energy})
+  message(STATUS "CLI output tests skipped: need /usr/bin/python3 with numpy and ${_ip_cli_uv_energy}")
+  return()
+endif()
+
+# ip_cli_check(NAME [NO_WORSE] ARGS a...): the tool on ARGS + --output DIR
+# must succeed and its outputs must pass check_cli_output.py.
+function(ip_cli_check name)
+  cmake_parse_arguments(A "NO_WORSE" "" "ARGS" ${ARGN})
+  set(extra)
+  if(A_NO_WORSE)
+    set(extra --expect-no-worse)
+  endif()
+  add_test(NAME cli_check_${name}
+           COMMAND ${_ip_cli_python} ${CMAKE_CURRENT_LIST_DIR}/check_cli_output.py
+                   --tool $<TARGET_FILE:intrinsic_parameterize> --evaluator ${_ip_cli_uv_energy}
+                   --expect-code 0 --output ${_ip_cli_out}/check_${name} ${extra} -- ${A_ARGS})
+  set_tests_properties(cli_check_${name} PROPERTIES LABELS "cli")
+endfunction()
+
+foreach(energy harmonic conformal symmetric-dirichlet arap)
+  # positions only: uv.obj is the exact result, stats.json energy == uv_energy.py
+  ip_cli_check(${energy}_no_flips ARGS ${_ip_cli_mesh} --energy ${energy} --no-flips --quiet)
+  # with flips and the baseline; not worse than the baseline (conformal's
+  # reported energy is divided by the UV area, which the flips change)
+  if(energy STREQUAL "conformal")
+    ip_cli_check(${energy}_flips_baseline
+                 ARGS ${_ip_cli_mesh} --energy ${energy} --compare-baseline --quiet)
+  else()
+    ip_cli_check(${energy}_flips_baseline NO_WORSE
+                 ARGS ${_ip_cli_mesh} --energy ${energy} --compare-baseline --quiet)
+  endif()
+endforeach()
+ip_cli_check(symmetric-dirichlet_greedy NO_WORSE
+             ARGS ${_ip_cli_mesh} --order greedy --compare-baseline --quiet)
+ip_cli_check(symmetric-dirichlet_random NO_WORSE
+             ARGS ${_ip_cli_mesh} --order random --seed 7 --compare-baseline --quiet)
+ip_cli_check(arap_flip_every
+             ARGS ${_ip_cli_mesh} --energy arap --flip-every 5 --max-outer 50 --quiet)
+ip_cli_check(harmonic_init_input NO_WORSE
+             ARGS ${_ip_cli_mesh} --energy harmonic --init input --compare-baseline --quiet)
+ip_cli_check(arap_init_delaunay
+             ARGS ${_ip_cli_mesh} --energy arap --init delaunay --max-iterations 200
+                  --tolerance 1e-8 --quiet)

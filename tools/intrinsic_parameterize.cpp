@@ -1,0 +1,718 @@
+// Copyright (c) 2026 Intrinsic_parameterization contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// intrinsic_parameterize: the command-line front end of the package.
+// Reads a disk-topology triangle mesh, parameterizes it for one distortion
+// energy with Algorithm 1 (alternating UV optimization and intrinsic flips)
+// or positions only, and writes DIR/uv.obj (+ MTL, checker texture),
+// DIR/intrinsic.obj + intrinsic_lengths.txt (when edges were flipped),
+// DIR/layout.svg and DIR/stats.json (energies in the reporting convention of
+// uv_energy.py, iterations, flips, per-phase timings, per-outer-iteration
+// records and, with --compare-baseline, the positions-only baseline).
+//
+// Exit status: 0 success; 1 bad input mesh (the message names the element),
+// optimizer failure, a result violating the energy's guarantee, or an output
+// that cannot be written; 2 bad usage.
+
+#include "export_result.h"
+#include "json_writer.h"
+
+#include <CGAL/Intrinsic_parameterization/IO/read_mesh.h>
+#include <CGAL/Intrinsic_parameterization/energies/ARAP_energy.h>
+#include <CGAL/Intrinsic_parameterization/energies/Conformal_energy.h>
+#include <CGAL/Intrinsic_parameterization/energies/Harmonic_energy.h>
+#include <CGAL/Intrinsic_parameterization/energies/Symmetric_Dirichlet_energy.h>
+#include <CGAL/Intrinsic_parameterization/parameterize.h>
+#include <CGAL/Intrinsic_parameterization/validate_mesh.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <boost/program_options.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace IP = CGAL::Intrinsic_parameterization;
+namespace po = boost::program_options;
+
+namespace {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
+typedef IP::Intrinsic_triangulation<> Triangulation;
+typedef IP::Parameterization_result<> Result;
+typedef std::chrono::steady_clock Clock;
+
+const int EXIT_BAD_INPUT = 1;
+const int EXIT_USAGE = 2;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// ---------------------------------------------------------------- options
+
+enum class Energy_kind { Harmonic, Conformal, Symmetric_Dirichlet, ARAP };
+
+struct Cli_options {
+  std::string mesh_path, output_dir;
+  Energy_kind energy = Energy_kind::Symmetric_Dirichlet;
+  bool flips = true;
+  bool init_given = false;
+  IP::Initial_triangulation init = IP::Initial_triangulation::Input;
+  IP::Flip_order order = IP::Flip_order::Queue;
+  unsigned seed = 0;
+  std::size_t flip_every = 0;
+  std::size_t max_outer = IP::Alternation_options().max_outer;
+  bool compare_baseline = false;
+  int max_iterations = IP::Optimizer_options().max_iterations;
+  double tolerance = IP::Optimizer_options().relative_energy_tolerance;
+  bool allow_degenerate = false, strict = false, quiet = false;
+  std::vector<std::string> ignored; ///< flip options given with --no-flips
+};
+
+struct Usage_error {
+  std::string message;
+};
+
+// Strict unsigned parsing: digits only (no sign, no blanks), no overflow.
+unsigned long long parse_unsigned(const std::string& option, const std::string& text,
+                                  unsigned long long min_value, unsigned long long max_value) {
+  bool ok = !text.empty() && text.size() <= 20;
+  unsigned long long v = 0;
+  for (char c : text) {
+    if (c < '0' || c > '9') {
+      ok = false;
+      break;
+    }
+    const unsigned long long d = static_cast<unsigned long long>(c - '0');
+    if (v > (std::numeric_limits<unsigned long long>::max() - d) / 10) {
+      ok = false;
+      break;
+    }
+    v = 10 * v + d;
+  }
+  if (!ok || v < min_value || v > max_value)
+    throw Usage_error{"--" + option + " expects an integer in [" + std::to_string(min_value) +
+                      ", " + std::to_string(max_value) + "], got '" + text + "'"};
+  return v;
+}
+
+double parse_nonnegative(const std::string& option, const std::string& text) {
+  std::istringstream is(text);
+  is.imbue(std::locale::classic());
+  double v = 0;
+  is >> v;
+  if (text.empty() || !is || !is.eof() || !std::isfinite(v) || v < 0)
+    throw Usage_error{"--" + option + " expects a finite number >= 0, got '" + text + "'"};
+  return v;
+}
+
+const char* energy_option_names = "harmonic, conformal, symmetric-dirichlet, arap";
+
+Energy_kind parse_energy(const std::string& s) {
+  if (s == "harmonic" || s == "dirichlet") return Energy_kind::Harmonic;
+  if (s == "conformal" || s == "lscm") return Energy_kind::Conformal;
+  if (s == "symmetric-dirichlet" || s == "symmetric_dirichlet" || s == "sd")
+    return Energy_kind::Symmetric_Dirichlet;
+  if (s == "arap") return Energy_kind::ARAP;
+  throw Usage_error{"unknown energy '" + s + "' (expected one of: " + energy_option_names + ")"};
+}
+
+const char* order_name(IP::Flip_order o) {
+  switch (o) {
+  case IP::Flip_order::Queue:
+    return "queue";
+  case IP::Flip_order::Greedy:
+    return "greedy";
+  case IP::Flip_order::Random:
+    return "random";
+  }
+  return "unknown";
+}
+
+const char* init_name(IP::Initial_triangulation t) {
+  return t == IP::Initial_triangulation::Delaunay ? "delaunay" : "input";
+}
+
+po::options_description visible_options() {
+  po::options_description d("Options");
+  // clang-format off
+  d.add_options()
+    ("help,h", "print this help and exit")
+    ("energy,e", po::value<std::string>()->value_name("NAME"),
+     "harmonic | conformal | symmetric-dirichlet | arap (default: symmetric-dirichlet)")
+    ("output,o", po::value<std::string>()->value_name("DIR"),
+     "output directory, created if missing (required)")
+    ("flips", "alternate UV optimization with intrinsic flips (Algorithm 1; default)")
+    ("no-flips", "optimize the UV positions only, on the input triangulation")
+    ("init", po::value<std::string>()->value_name("input|delaunay"),
+     "initial intrinsic triangulation (default: input; with flips, harmonic and conformal "
+     "start from the planar intrinsic Delaunay triangulation unless --init is given)")
+    ("order", po::value<std::string>()->value_name("queue|greedy|random"),
+     "order of each flip pass (default: queue)")
+    ("seed", po::value<std::string>()->value_name("N"), "seed of --order random (default: 0)")
+    ("flip-every", po::value<std::string>()->value_name("K"),
+     "flip after every K optimizer iterations instead of at convergence (default: 0 = at "
+     "convergence)")
+    ("max-outer", po::value<std::string>()->value_name("N"),
+     "cap on outer iterations (default: 100)")
+    ("compare-baseline",
+     "also run the positions-only baseline on the input triangulation and report relative "
+     "energy and time")
+    ("max-iterations", po::value<std::string>()->value_name("N"),
+     "iteration cap of the iterative position optimizers (default: 1000)")
+    ("tolerance", po::value<std::string>()->value_name("T"),
+     "relative energy decrease at which the iterative optimizers stop (default: 1e-9)")
+    ("allow-degenerate", "accept exactly degenerate input triangles (they contribute 0)")
+    ("strict", "do not repair the input (no triangulation of polygons, no dropping of "
+               "isolated vertices)")
+    ("quiet,q", "print nothing on success (errors still go to stderr)");
+  // clang-format on
+  return d;
+}
+
+void print_help(std::ostream& os) {
+  os << "Usage: intrinsic_parameterize MESH --output DIR [options]\n\n"
+        "Parameterizes the disk-topology triangle mesh MESH (OFF, OBJ, PLY or STL) by\n"
+        "alternating UV optimization with intrinsic edge flips, and writes into DIR:\n"
+        "  uv.obj, uv.mtl, checker.png  the mesh with per-vertex UVs (textured OBJ)\n"
+        "  intrinsic.obj, intrinsic_lengths.txt  the intrinsic triangulation (if flipped)\n"
+        "  layout.svg                   the UV layout shaded by distortion\n"
+        "  stats.json                   energies, iterations, flips, timings\n\n"
+     << visible_options()
+     << "\nExit status: 0 success, 1 bad input or failed optimization, 2 bad usage.\n";
+}
+
+Cli_options parse_command_line(int argc, char** argv, bool& help) {
+  po::options_description hidden;
+  hidden.add_options()("mesh", po::value<std::vector<std::string>>(), "input mesh");
+  po::options_description all;
+  all.add(visible_options()).add(hidden);
+  po::positional_options_description positional;
+  positional.add("mesh", -1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    throw Usage_error{e.what()};
+  }
+  Cli_options o;
+  help = vm.count("help") > 0;
+  if (help) return o;
+
+  if (!vm.count("mesh")) throw Usage_error{"missing the input mesh (MESH)"};
+  const std::vector<std::string>& meshes = vm["mesh"].as<std::vector<std::string>>();
+  if (meshes.size() != 1)
+    throw Usage_error{"expected one input mesh, got " + std::to_string(meshes.size()) + " ('" +
+                      meshes[0] + "', '" + meshes[1] + "', ...)"};
+  o.mesh_path = meshes[0];
+  if (!vm.count("output")) throw Usage_error{"missing --output DIR"};
+  o.output_dir = vm["output"].as<std::string>();
+  if (o.output_dir.empty()) throw Usage_error{"--output DIR must not be empty"};
+  if (vm.count("energy")) o.energy = parse_energy(vm["energy"].as<std::string>());
+  if (vm.count("flips") && vm.count("no-flips"))
+    throw Usage_error{"--flips and --no-flips exclude each other"};
+  o.flips = !vm.count("no-flips");
+  if (vm.count("init")) {
+    const std::string s = vm["init"].as<std::string>();
+    o.init_given = true;
+    if (s == "input")
+      o.init = IP::Initial_triangulation::Input;
+    else if (s == "delaunay")
+      o.init = IP::Initial_triangulation::Delaunay;
+    else
+      throw Usage_error{"--init expects 'input' or 'delaunay', got '" + s + "'"};
+  }
+  if (vm.count("order")) {
+    const std::string s = vm["order"].as<std::string>();
+    if (s == "queue")
+      o.order = IP::Flip_order::Queue;
+    else if (s == "greedy")
+      o.order = IP::Flip_order::Greedy;
+    else if (s == "random")
+      o.order = IP::Flip_order::Random;
+    else
+      throw Usage_error{"--order expects 'queue', 'greedy' or 'random', got '" + s + "'"};
+  }
+  if (vm.count("seed"))
+    o.seed = static_cast<unsigned>(parse_unsigned("seed", vm["seed"].as<std::string>(), 0,
+                                                  std::numeric_limits<unsigned>::max()));
+  if (vm.count("flip-every"))
+    o.flip_every = static_cast<std::size_t>(
+        parse_unsigned("flip-every", vm["flip-every"].as<std::string>(), 0, 1000000000ull));
+  if (vm.count("max-outer"))
+    o.max_outer = static_cast<std::size_t>(
+        parse_unsigned("max-outer", vm["max-outer"].as<std::string>(), 1, 1000000000ull));
+  if (vm.count("max-iterations"))
+    o.max_iterations = static_cast<int>(
+        parse_unsigned("max-iterations", vm["max-iterations"].as<std::string>(), 1,
+                       static_cast<unsigned long long>(std::numeric_limits<int>::max())));
+  if (vm.count("tolerance"))
+    o.tolerance = parse_nonnegative("tolerance", vm["tolerance"].as<std::string>());
+  if (!o.flips)
+    for (const char* name : {"order", "seed", "flip-every", "max-outer"})
+      if (vm.count(name)) o.ignored.push_back(std::string("--") + name);
+  o.compare_baseline = vm.count("compare-baseline") > 0;
+  o.allow_degenerate = vm.count("allow-degenerate") > 0;
+  o.strict = vm.count("strict") > 0;
+  o.quiet = vm.count("quiet") > 0;
+  return o;
+}
+
+// ---------------------------------------------------------------- running
+
+struct Phase_seconds {
+  double load = 0, validation = 0, setup = 0, baseline = 0, positions = 0, flips = 0, export_ = 0,
+         total = 0;
+};
+
+struct Run_context {
+  const Cli_options& cli;
+  const Mesh& mesh;
+  const Triangulation& input;
+  const IP::Validation_result& validation;
+  Phase_seconds seconds;
+  Clock::time_point start;
+};
+
+std::string file_name_of(const std::string& path) {
+  return std::filesystem::path(path).filename().string();
+}
+
+IP::Parameterization_options make_options(const Cli_options& cli) {
+  IP::Parameterization_options o;
+  o.set_flips(cli.flips);
+  if (cli.init_given) o.set_initial_triangulation(cli.init); // also turns the shortcut off
+  o.set_flip_order(cli.order).set_seed(cli.seed).set_flip_every(cli.flip_every);
+  o.set_max_outer_iterations(cli.max_outer);
+  o.optimizer.max_iterations = cli.max_iterations;
+  o.optimizer.relative_energy_tolerance = cli.tolerance;
+  o.validation.allow_degenerate_faces = cli.allow_degenerate;
+  o.validation.strict = cli.strict;
+  o.validate_input = false; // validated once by the tool, timed separately
+  return o;
+}
+
+// The positions-only baseline: the input triangulation, no flips, no shortcut.
+IP::Parameterization_options baseline_options(IP::Parameterization_options o) {
+  o.set_flips(false);
+  o.set_initial_triangulation(IP::Initial_triangulation::Input);
+  o.set_shortcut(IP::Quadratic_shortcut::Off);
+  return o;
+}
+
+template <class Energy>
+IP::Initial_triangulation effective_initial(const IP::Parameterization_options& o) {
+  if (Energy::is_quadratic && o.shortcut == IP::Quadratic_shortcut::Automatic &&
+      o.alternation.flips)
+    return IP::Initial_triangulation::Delaunay;
+  return o.alternation.initial;
+}
+
+std::size_t non_delaunay_edges(const Triangulation& tr) {
+  std::size_t n = 0;
+  for (auto e : tr.mesh().edges())
+    if (!tr.is_locally_delaunay(e)) ++n;
+  return n;
+}
+
+void write_rejections(IP::tools::Json_writer& j, const IP::Flip_pass_statistics& s) {
+  j.key("rejections").begin_object();
+  j.member("not_convex", s.rejected_not_convex);
+  j.member("uv_not_convex", s.rejected_uv_not_convex);
+  j.member("not_simple", s.rejected_not_simple);
+  j.member("degree", s.rejected_degree);
+  j.member("degenerate", s.rejected_degenerate);
+  j.member("no_decrease", s.rejected_no_decrease);
+  j.end_object();
+}
+
+template <class Energy>
+std::string stats_json(const Run_context& ctx, const IP::Parameterization_options& opt,
+                       const Result& res, const Result* baseline,
+                       const IP::tools::Export_report* exported, const std::string& status,
+                       const std::string& message) {
+  const Cli_options& cli = ctx.cli;
+  IP::tools::Json_writer j;
+  j.begin_object();
+  j.member("tool", "intrinsic_parameterize");
+  j.member("status", status);
+  j.member("message", message);
+
+  j.key("input").begin_object();
+  j.member("path", cli.mesh_path);
+  j.member("name", file_name_of(cli.mesh_path));
+  j.member("vertices", ctx.input.number_of_vertices());
+  j.member("edges", ctx.input.number_of_edges());
+  j.member("faces", ctx.input.number_of_faces());
+  j.member("surface_area", ctx.input.total_area());
+  j.key("notices").begin_array();
+  for (const std::string& n : ctx.validation.notices)
+    j.value(n);
+  j.end_array();
+  j.end_object();
+  j.member("V", ctx.input.number_of_vertices());
+  j.member("F", ctx.input.number_of_faces());
+
+  j.member("energy_name", Energy::name());
+  j.member("energy_convention", Energy::report_divided_by_uv_area
+                                    ? "sum of area * density, divided by the UV area"
+                                    : "sum of area * density");
+
+  j.key("options").begin_object();
+  j.member("flips", opt.alternation.flips);
+  j.member("initial_triangulation", init_name(effective_initial<Energy>(opt)));
+  j.member("initial_triangulation_from",
+           cli.init_given ? "option"
+                          : (effective_initial<Energy>(opt) == IP::Initial_triangulation::Delaunay
+                                 ? "automatic (quadratic energy)"
+                                 : "default"));
+  j.member("flip_order", order_name(opt.alternation.flip.order));
+  j.member("seed", opt.alternation.flip.seed);
+  j.member("tau", opt.alternation.flip.tau);
+  j.member("flip_every", opt.alternation.flip_every);
+  j.member("max_outer", opt.alternation.max_outer);
+  j.member("max_iterations", opt.optimizer.max_iterations);
+  j.member("tolerance", opt.optimizer.relative_energy_tolerance);
+  j.member("allow_degenerate", cli.allow_degenerate);
+  j.member("strict", cli.strict);
+  j.end_object();
+
+  j.member("energy", res.energy);
+  j.member("raw_energy", res.raw_energy);
+  j.member("uv_area", res.uv_area);
+  j.member("inverted_triangles", res.inverted_triangles);
+  j.member("degenerate_uv_triangles", res.degenerate_uv_triangles);
+
+  j.key("iterations").begin_object();
+  j.member("positions", res.position_iterations);
+  j.member("outer", res.alternation.iterations.size());
+  j.member("hit_max_outer", res.alternation.hit_max_outer);
+  j.end_object();
+
+  j.key("flips").begin_object();
+  j.member("total", res.alternation.total_flips);
+  j.member("initial_delaunay", res.alternation.initial_delaunay.flips);
+  j.member("initial_delaunay_blocked", res.alternation.initial_delaunay.blocked);
+  j.end_object();
+
+  if (res.triangulation) {
+    j.key("intrinsic_triangulation").begin_object();
+    j.member("edges", res.triangulation->number_of_edges());
+    j.member("faces", res.triangulation->number_of_faces());
+    j.member("non_delaunay_edges", non_delaunay_edges(*res.triangulation));
+    if (exported) j.member("differs_from_input", exported->triangulation_changed);
+    j.end_object();
+  }
+
+  j.key("seconds").begin_object();
+  j.member("load", ctx.seconds.load);
+  j.member("validation", ctx.seconds.validation);
+  j.member("setup", ctx.seconds.setup);
+  j.member("baseline", ctx.seconds.baseline);
+  j.member("positions", res.seconds_positions);
+  j.member("flips", res.seconds_flips);
+  j.member("parameterize", res.seconds_total);
+  j.member("export", ctx.seconds.export_);
+  j.member("total", ctx.seconds.total);
+  j.end_object();
+
+  j.key("outer_iterations").begin_array();
+  for (const IP::Outer_iteration_record& r : res.alternation.iterations) {
+    j.begin_object();
+    j.member("raw_energy_after_positions", r.energy_after_positions);
+    j.member("raw_energy_after_flips", r.energy_after_flips);
+    j.member("position_iterations", r.position_iterations);
+    j.member("positions_converged", r.positions_converged);
+    j.member("flips", r.flip_pass.flips);
+    j.member("candidates", r.flip_pass.candidates);
+    write_rejections(j, r.flip_pass);
+    j.member("hit_flip_limit", r.flip_pass.hit_flip_limit);
+    j.member("seconds_positions", r.seconds_positions);
+    j.member("seconds_flips", r.seconds_flips);
+    j.end_object();
+  }
+  j.end_array();
+
+  if (exported) {
+    j.member("uv_obj_is_common_subdivision", exported->uv_obj_is_common_subdivision);
+    j.member("uv_obj_triangulation",
+             exported->uv_obj_is_common_subdivision ? "common subdivision" : "input");
+    j.member("uv_obj_energy", exported->uv_obj_energy.reported);
+    j.member("uv_obj_raw_energy", exported->uv_obj_energy.raw);
+    j.member("subdivision_vertices", exported->subdivision.vertices);
+    j.member("subdivision_vertex_ratio", exported->subdivision.vertex_ratio);
+    j.member("subdivision_seconds", exported->subdivision.seconds);
+    j.member("uv_obj_exact",
+             exported->uv_obj_is_common_subdivision || !exported->triangulation_changed);
+    j.key("files").begin_array();
+    for (const std::string& f : exported->files)
+      j.value(f);
+    j.value("stats.json");
+    j.end_array();
+    j.key("warnings").begin_array();
+    for (const std::string& w : exported->warnings)
+      j.value(w);
+    j.end_array();
+  }
+
+  if (baseline) {
+    j.key("baseline").begin_object();
+    j.member("status", baseline->ok() ? "ok" : IP::error_code_message(baseline->code));
+    j.member("message", baseline->message);
+    j.member("energy", baseline->energy);
+    j.member("raw_energy", baseline->raw_energy);
+    j.member("inverted_triangles", baseline->inverted_triangles);
+    j.member("seconds", baseline->seconds_total);
+    j.member("iterations", baseline->position_iterations);
+    j.end_object();
+    const bool both = baseline->ok() && res.ok();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    j.member("relative_energy", both ? res.energy / baseline->energy : nan);
+    j.member("relative_time", both && baseline->seconds_total > 0
+                                  ? res.seconds_total / baseline->seconds_total
+                                  : nan);
+  }
+  j.end_object();
+  return j.str();
+}
+
+bool write_file(const std::string& path, const std::string& text, std::string& error) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (out) out << text;
+  if (out) out.close();
+  if (!out) {
+    error = "cannot write '" + path + "'";
+    return false;
+  }
+  return true;
+}
+
+std::string format_number(double x) {
+  std::ostringstream os;
+  os.imbue(std::locale::classic());
+  os.precision(10);
+  os << x;
+  return os.str();
+}
+
+template <class Energy>
+int run(Run_context& ctx) {
+  const Cli_options& cli = ctx.cli;
+  const Energy energy;
+  const IP::Parameterization_options opt = make_options(cli);
+
+  Result baseline;
+  if (cli.compare_baseline) {
+    const auto t = Clock::now();
+    Triangulation tb = ctx.input;
+    baseline = IP::parameterize(tb, energy, IP::UV_map(), baseline_options(opt));
+    ctx.seconds.baseline = seconds_since(t);
+  }
+  Triangulation tr = ctx.input;
+  // normal coordinates follow every flip, for the common subdivision export
+  const IP::Normal_coordinates<> nc(tr);
+  const Result res = IP::parameterize(tr, energy, IP::UV_map(), opt);
+  ctx.seconds.positions = res.seconds_positions;
+  ctx.seconds.flips = res.seconds_flips;
+
+  const std::string stats_path = IP::IO::internal::join_path(cli.output_dir, "stats.json");
+  std::string error;
+  if (res.code == IP::Error_code::OPTIMIZER_FAILED || !res.triangulation) {
+    std::cerr << "error: " << Energy::name() << " optimization failed: " << res.message << "\n";
+    ctx.seconds.total = seconds_since(ctx.start);
+    if (!write_file(stats_path,
+                    stats_json<Energy>(ctx, opt, res, cli.compare_baseline ? &baseline : nullptr,
+                                       nullptr, "optimizer_failed", res.message),
+                    error))
+      std::cerr << "error: " << error << "\n";
+    return EXIT_BAD_INPUT;
+  }
+
+  const auto t_export = Clock::now();
+  const IP::tools::Export_report rep =
+      IP::tools::export_result(cli.output_dir, ctx.mesh, ctx.input, res, energy, &nc);
+  ctx.seconds.export_ = seconds_since(t_export);
+  ctx.seconds.total = seconds_since(ctx.start);
+
+  int code = EXIT_SUCCESS;
+  std::string status = "ok", message;
+  if (res.code == IP::Error_code::INVERTED_RESULT) {
+    status = "inverted_result";
+    message = res.message;
+    std::cerr << "error: the " << Energy::name() << " result has " << res.message
+              << " (the energy is a barrier against inversion)\n";
+    code = EXIT_BAD_INPUT;
+  }
+  if (cli.compare_baseline && !baseline.ok()) {
+    std::cerr << "error: the positions-only baseline failed: " << baseline.message << "\n";
+    if (status == "ok") {
+      status = "baseline_failed";
+      message = baseline.message;
+    }
+    code = EXIT_BAD_INPUT;
+  }
+  if (!cli.quiet)
+    for (const std::string& w : rep.warnings)
+      std::cerr << "warning: " << w << "\n";
+  if (!rep.ok) {
+    std::cerr << "error: " << rep.message << "\n";
+    status = "export_failed";
+    message = rep.message;
+    code = EXIT_BAD_INPUT;
+  }
+  if (!write_file(stats_path,
+                  stats_json<Energy>(ctx, opt, res, cli.compare_baseline ? &baseline : nullptr,
+                                     &rep, status, message),
+                  error)) {
+    std::cerr << "error: " << error << "\n";
+    return EXIT_BAD_INPUT;
+  }
+
+  if (!cli.quiet) {
+    std::ostringstream os;
+    os << file_name_of(cli.mesh_path) << " (" << ctx.input.number_of_vertices() << " vertices, "
+       << ctx.input.number_of_faces() << " faces): " << Energy::name() << " energy "
+       << format_number(res.energy);
+    if (Energy::report_divided_by_uv_area)
+      os << " (raw " << format_number(res.raw_energy) << ", divided by the UV area "
+         << format_number(res.uv_area) << ")";
+    if (opt.alternation.flips)
+      os << " after " << res.alternation.iterations.size() << " outer iteration(s) with "
+         << res.alternation.total_flips << " flip(s)"
+         << (res.alternation.hit_max_outer ? " (stopped by --max-outer)" : "");
+    else
+      os << " with positions only";
+    if (res.alternation.initial_delaunay.flips > 0)
+      os << ", starting from the planar intrinsic Delaunay triangulation ("
+         << res.alternation.initial_delaunay.flips << " flip(s))";
+    os << ", " << res.position_iterations << " position iteration(s); " << res.inverted_triangles
+       << " inverted UV triangle(s); " << format_number(res.seconds_total) << " s (positions "
+       << format_number(res.seconds_positions) << " s, flips " << format_number(res.seconds_flips)
+       << " s), " << format_number(ctx.seconds.total) << " s in all.";
+    if (cli.compare_baseline && baseline.ok())
+      os << " Positions-only baseline: " << format_number(baseline.energy) << " in "
+         << format_number(baseline.seconds_total) << " s, so relative energy "
+         << format_number(res.energy / baseline.energy) << " and relative time "
+         << format_number(baseline.seconds_total > 0 ? res.seconds_total / baseline.seconds_total
+                                                     : std::numeric_limits<double>::quiet_NaN())
+         << ".";
+    os << " Wrote " << cli.output_dir << "/{";
+    for (std::size_t i = 0; i < rep.files.size(); ++i)
+      os << (i ? "," : "") << rep.files[i];
+    os << (rep.files.empty() ? "" : ",") << "stats.json}";
+    if (rep.triangulation_changed && !rep.uv_obj_is_common_subdivision)
+      os << "; uv.obj is the input triangulation with the intrinsic UVs (energy "
+         << format_number(rep.uv_obj_energy.reported)
+         << "), not yet the common subdivision: intrinsic.obj holds the result";
+    os << ".";
+    std::cout << os.str() << std::endl;
+  }
+  return code;
+}
+
+// "error: PATH: CODE: message", without repeating PATH when the message names it.
+void print_input_error(const std::string& path, const char* code, const std::string& message) {
+  std::cerr << "error: ";
+  if (message.find(path) == std::string::npos) std::cerr << path << ": ";
+  std::cerr << code << ": " << message << "\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  Cli_options cli;
+  try {
+    bool help = false;
+    cli = parse_command_line(argc, argv, help);
+    if (help) {
+      print_help(std::cout);
+      return EXIT_SUCCESS;
+    }
+  } catch (const Usage_error& e) {
+    std::cerr << "intrinsic_parameterize: " << e.message << "\n"
+              << "Try 'intrinsic_parameterize --help'.\n";
+    return EXIT_USAGE;
+  }
+
+  try {
+    const Clock::time_point start = Clock::now();
+    IP::Validation_options vopt;
+    vopt.allow_degenerate_faces = cli.allow_degenerate;
+    vopt.strict = cli.strict;
+
+    Mesh mesh;
+    auto t = Clock::now();
+    IP::Validation_result vr = IP::read_disk_mesh(cli.mesh_path, mesh, vopt);
+    const double t_load = seconds_since(t);
+    if (!vr.ok()) {
+      print_input_error(cli.mesh_path, IP::validation_code_name(vr.code), vr.message);
+      return EXIT_BAD_INPUT;
+    }
+    if (!cli.quiet) {
+      for (const std::string& n : cli.ignored)
+        std::cerr << "note: " << n << " has no effect with --no-flips\n";
+      for (const std::string& n : vr.notices)
+        std::cerr << "note: " << n << "\n";
+    }
+
+    // The check parameterize() would run on a mesh, run once here and timed.
+    t = Clock::now();
+    const IP::Validation_result check = IP::validate_disk_triangle_mesh(mesh, vopt);
+    const double t_validation = seconds_since(t);
+    if (!check.ok()) {
+      print_input_error(cli.mesh_path, IP::validation_code_name(check.code), check.message);
+      return EXIT_BAD_INPUT;
+    }
+
+    t = Clock::now();
+    const Triangulation input(mesh);
+    const double t_setup = seconds_since(t);
+    if (!input.is_valid()) {
+      print_input_error(cli.mesh_path, "INVALID_TRIANGULATION", input.error());
+      return EXIT_BAD_INPUT;
+    }
+
+    std::error_code ec;
+    std::filesystem::create_directories(cli.output_dir, ec);
+    if (ec || !std::filesystem::is_directory(cli.output_dir)) {
+      std::cerr << "error: cannot create the output directory '" << cli.output_dir << "'"
+                << (ec ? ": " + ec.message() : std::string()) << "\n";
+      return EXIT_BAD_INPUT;
+    }
+
+    Run_context ctx{cli, mesh, input, vr, Phase_seconds(), start};
+    ctx.seconds.load = t_load;
+    ctx.seconds.validation = t_validation;
+    ctx.seconds.setup = t_setup;
+    switch (cli.energy) {
+    case Energy_kind::Harmonic:
+      return run<IP::Harmonic_energy>(ctx);
+    case Energy_kind::Conformal:
+      return run<IP::Conformal_energy>(ctx);
+    case Energy_kind::Symmetric_Dirichlet:
+      return run<IP::Symmetric_Dirichlet_energy>(ctx);
+    case Energy_kind::ARAP:
+      return run<IP::ARAP_energy>(ctx);
+    }
+    return EXIT_USAGE;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory\n";
+    return EXIT_BAD_INPUT;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return EXIT_BAD_INPUT;
+  }
+}
