@@ -73,6 +73,7 @@ struct Cli_options {
   IP::Flip_order order = IP::Flip_order::Queue;
   unsigned seed = 0;
   std::size_t flip_every = 0;
+  long warm_flip_every = -1; // -1: the library's default
   std::size_t max_outer = IP::Alternation_options().max_outer;
   bool compare_baseline = false;
   int max_iterations = IP::Optimizer_options().max_iterations;
@@ -165,6 +166,9 @@ po::options_description visible_options() {
     ("flip-every", po::value<std::string>()->value_name("K"),
      "flip after every K optimizer iterations instead of at convergence (default: 0 = at "
      "convergence)")
+    ("warm-flip-every", po::value<std::string>()->value_name("K"),
+     "after the first converged position step, re-optimize K iterations between flip passes "
+     "(0 = to convergence, the paper's Algorithm 1)")
     ("max-outer", po::value<std::string>()->value_name("N"),
      "cap on outer iterations (default: 100)")
     ("compare-baseline",
@@ -249,6 +253,9 @@ Cli_options parse_command_line(int argc, char** argv, bool& help) {
   if (vm.count("seed"))
     o.seed = static_cast<unsigned>(parse_unsigned("seed", vm["seed"].as<std::string>(), 0,
                                                   std::numeric_limits<unsigned>::max()));
+  if (vm.count("warm-flip-every"))
+    o.warm_flip_every = static_cast<long>(parse_unsigned(
+        "warm-flip-every", vm["warm-flip-every"].as<std::string>(), 0, 1000000000ull));
   if (vm.count("flip-every"))
     o.flip_every = static_cast<std::size_t>(
         parse_unsigned("flip-every", vm["flip-every"].as<std::string>(), 0, 1000000000ull));
@@ -296,6 +303,7 @@ IP::Parameterization_options make_options(const Cli_options& cli) {
   o.set_flips(cli.flips);
   if (cli.init_given) o.set_initial_triangulation(cli.init); // also turns the shortcut off
   o.set_flip_order(cli.order).set_seed(cli.seed).set_flip_every(cli.flip_every);
+  if (cli.warm_flip_every >= 0) o.set_warm_flip_every(static_cast<std::size_t>(cli.warm_flip_every));
   o.set_max_outer_iterations(cli.max_outer);
   o.optimizer.max_iterations = cli.max_iterations;
   o.optimizer.relative_energy_tolerance = cli.tolerance;
@@ -383,6 +391,7 @@ std::string stats_json(const Run_context& ctx, const IP::Parameterization_option
   j.member("seed", opt.alternation.flip.seed);
   j.member("tau", opt.alternation.flip.tau);
   j.member("flip_every", opt.alternation.flip_every);
+  j.member("warm_flip_every", opt.alternation.warm_flip_every);
   j.member("max_outer", opt.alternation.max_outer);
   j.member("max_iterations", opt.optimizer.max_iterations);
   j.member("tolerance", opt.optimizer.relative_energy_tolerance);

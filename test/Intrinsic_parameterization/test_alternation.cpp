@@ -133,6 +133,29 @@ BOOST_AUTO_TEST_CASE(flip_pass_symmetric_dirichlet) {
   check_flip_pass_properties<IP::Symmetric_Dirichlet_energy>();
 }
 
+// The Delaunay prefilter of the quadratic energies changes nothing but the
+// work: same flips, same energy.
+template <class Energy>
+void check_prefilter_is_exact() {
+  for (const std::string& name : kMeshes) {
+    const Mesh mesh = ip_test::load(ip_test::repo_mesh(name));
+    Tr a(mesh), b(mesh);
+    IP::UV_map uv;
+    BOOST_TEST_REQUIRE(IP::optimize_positions(Energy(), a, uv).ok());
+    IP::Flip_pass_options fo;
+    const IP::Flip_pass_statistics sa = IP::flip_pass(a, uv, Energy(), fo);
+    fo.delaunay_prefilter = true;
+    const IP::Flip_pass_statistics sb = IP::flip_pass(b, uv, Energy(), fo);
+    BOOST_TEST(sa.flips == sb.flips, name);
+    BOOST_TEST(sa.energy_change == sb.energy_change, name);
+    BOOST_TEST(sb.skipped_delaunay > 0u);
+  }
+}
+BOOST_AUTO_TEST_CASE(delaunay_prefilter_harmonic) { check_prefilter_is_exact<IP::Harmonic_energy>(); }
+BOOST_AUTO_TEST_CASE(delaunay_prefilter_conformal) {
+  check_prefilter_is_exact<IP::Conformal_energy>();
+}
+
 // Same options, same result, bit for bit, for every order.
 BOOST_AUTO_TEST_CASE(determinism_of_each_order) {
   const Mesh mesh = ip_test::load(ip_test::repo_mesh("optcuts_cat"));

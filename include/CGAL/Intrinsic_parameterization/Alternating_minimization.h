@@ -49,7 +49,17 @@ struct Alternation_options {
   /// 0: optimize positions to convergence before each flip pass (Algorithm 1).
   /// K > 0: flip every K inner iterations of an iterative optimizer.
   std::size_t flip_every = 0;
-  std::size_t max_outer = 100; ///< cap on outer iterations (reported when hit)
+  /// With `flip_every == 0`: the inner-iteration budget of the position steps
+  /// *after* the first one (which always runs to convergence). 0 is the
+  /// paper's Algorithm 1 (every re-optimization converges before the next
+  /// flip pass); K > 0 interleaves the re-optimization with flip passes every
+  /// K inner iterations until a converged step is followed by a pass without
+  /// flips, which reaches the same kind of fixed point with far fewer inner
+  /// iterations. Ignored for direct (quadratic) solvers.
+  std::size_t warm_flip_every = 0;
+  /// Cap on outer iterations (reported when hit); with an inner budget the
+  /// cap also bounds the total inner iterations by `max_outer` × budget.
+  std::size_t max_outer = 100;
 };
 
 /// One outer iteration: a position step followed by a flip pass.
@@ -101,8 +111,9 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
     res.initial_delaunay = make_planar_intrinsic_Delaunay(tr);
     res.seconds_initial_delaunay = seconds_since(t);
   }
-  const std::size_t budget = options.flip_every;
   for (std::size_t outer = 0;; ++outer) {
+    const std::size_t budget =
+        options.flip_every > 0 ? options.flip_every : (outer == 0 ? 0 : options.warm_flip_every);
     Outer_iteration_record rec;
     auto t = Clock::now();
     const Position_step_result p = position_step(tr, uv, budget);

@@ -52,6 +52,13 @@ struct Flip_pass_options {
   double tau = 1e-12;
   /// Hard cap on flips in one pass (0: 20 × number of edges); hitting it is reported.
   std::size_t max_flips = 0;
+  /// Skip edges that are locally Delaunay (exact test, ~40 ns) before
+  /// evaluating the energy. Exact for the harmonic and conformal energies,
+  /// whose energy-decreasing flips are all intrinsic Delaunay flips (paper
+  /// Sec. 6: the Dirichlet energy of a quad changes by a multiple of
+  /// cot α + cot β of the flipped edge, the UV area term cancels);
+  /// `parameterize()` turns it on for them. Wrong for other energies.
+  bool delaunay_prefilter = false;
   /// Record every accepted flip (edge index, ΔE, whether the old edge was
   /// intrinsically Delaunay) — for tests and analysis.
   bool record_flips = false;
@@ -75,6 +82,7 @@ struct Flip_pass_statistics {
   std::size_t rejected_degree = 0;     ///< a vertex would drop below its minimal degree
   std::size_t rejected_degenerate = 0; ///< the rounded new length would give a degenerate triangle
   std::size_t rejected_no_decrease = 0; ///< admissible, but ΔE ≥ −tau·|E_diamond|
+  std::size_t skipped_delaunay = 0;    ///< locally Delaunay, skipped by `delaunay_prefilter`
   double energy_change = 0;            ///< Σ ΔE of the accepted flips (raw energy units)
   bool hit_flip_limit = false;
   double seconds = 0;
@@ -154,6 +162,11 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
   auto try_flip = [&](edge_descriptor e) -> bool {
     ++st.candidates;
     const typename Tr::Diamond d = tr.diamond(e);
+    if (options.delaunay_prefilter &&
+        is_locally_delaunay(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj)) {
+      ++st.skipped_delaunay;
+      return false;
+    }
     const internal::Flip_candidate c = internal::evaluate_flip(energy, tr, d, uv, fe);
     switch (c.status) {
     case Flip_status::OK:
@@ -216,6 +229,9 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
     std::vector<char> in_heap(m.number_of_edges(), 0);
     auto gain_of = [&](edge_descriptor e) {
       const typename Tr::Diamond d = tr.diamond(e);
+      if (options.delaunay_prefilter &&
+          is_locally_delaunay(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj))
+        return -1.0;
       const internal::Flip_candidate c = internal::evaluate_flip(energy, tr, d, uv, fe);
       if (c.status != Flip_status::OK || !c.uv_convex) return -1.0;
       return -c.delta - options.tau * std::abs(c.old_energy); // > 0: worth flipping

@@ -68,6 +68,10 @@ struct Parameterization_options {
   Parameterization_options& set_flip_order(Flip_order o) { alternation.flip.order = o; return *this; }
   Parameterization_options& set_seed(unsigned s) { alternation.flip.seed = s; return *this; }
   Parameterization_options& set_flip_every(std::size_t k) { alternation.flip_every = k; return *this; }
+  Parameterization_options& set_warm_flip_every(std::size_t k) {
+    alternation.warm_flip_every = k;
+    return *this;
+  }
   Parameterization_options& set_max_outer_iterations(std::size_t n) {
     alternation.max_outer = n;
     return *this;
@@ -131,6 +135,11 @@ parameterize(Intrinsic_triangulation<GeomTraits>& tr, const DistortionEnergy& en
   if (DistortionEnergy::is_quadratic && options.shortcut == Quadratic_shortcut::Automatic &&
       alt.flips)
     alt.initial = Initial_triangulation::Delaunay;
+
+  // harmonic and conformal: only non-Delaunay edges can lower the energy
+  if (std::is_same<DistortionEnergy, Harmonic_energy>::value ||
+      std::is_same<DistortionEnergy, Conformal_energy>::value)
+    alt.flip.delaunay_prefilter = true;
 
   Optimizer_options opt = options.optimizer;
   // Conformal: keep the pins where the solver puts them during the
