@@ -10,9 +10,10 @@
 // with the intrinsic cotan Laplacian, whose matrix does not change: it is
 // factorized once per call (one vertex pinned for translation) and every
 // iteration costs two back-substitutions. Both steps can only lower the
-// energy, so it is monotone. Start: the given UV map (warm start), or the
-// conformal map, or Tutte's embedding where the conformal map has inverted
-// triangles.
+// energy, so it is monotone; Anderson acceleration of the fixed-point map
+// (kept only when it lowers the energy further) cuts the number of
+// iterations on meshes where local/global converges slowly. Start: the given UV map (warm start),
+// or the conformal map, or Tutte's embedding where the conformal map has inverted triangles.
 
 #ifndef CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_ARAP_OPTIMIZER_H
 #define CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_ARAP_OPTIMIZER_H
@@ -29,6 +30,7 @@
 #include <CGAL/Intrinsic_parameterization/optimizers/uv_map.h>
 
 #include <Eigen/Core>
+#include <Eigen/QR>
 
 #include <algorithm>
 #include <cmath>
@@ -50,6 +52,9 @@ namespace Intrinsic_parameterization {
 /// - global step: L u = b(R) for both coordinates, L the intrinsic cotan
 ///   Laplacian with the smallest-index vertex that touches a nondegenerate
 ///   triangle pinned at its current UV; L is factorized once per call;
+/// - acceleration: with `options.arap_anderson_depth` > 0, Anderson
+///   acceleration of the local/global fixed-point map, an accelerated iterate
+///   being kept only if its energy is below that of the plain step;
 /// - stop: relative energy decrease of an iteration at most
 ///   `options.relative_energy_tolerance` (`converged`, also when the energy
 ///   is below 1e-12 · surface area), or `options.max_iterations`
@@ -95,7 +100,8 @@ Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map
   std::size_t pin = n;
   for (const internal::Face_data& f : faces)
     if (!f.rest.is_degenerate())
-      for (int k = 0; k < 3; ++k) pin = std::min(pin, static_cast<std::size_t>(f.v[k]));
+      for (int k = 0; k < 3; ++k)
+        pin = std::min(pin, static_cast<std::size_t>(f.v[k]));
   if (pin == n) {
     internal::fail(r, Optimizer_status::UNCONSTRAINED_VERTEX,
                    "every triangle is degenerate (zero area)");
@@ -148,16 +154,14 @@ Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map
   if (options.verbose)
     log << "arap (" << linear_solver_name(solver.kind()) << "): start energy " << E
         << (warm ? " (given UVs)" : "") << "\n";
-  Eigen::MatrixXd rhs(nf, 2), X;
-  bool stopped = E <= floor;
-  if (stopped) r.converged = true;
-  for (int it = 0; it < options.max_iterations && !stopped; ++it) {
-    // local step: closest rotations; global step right-hand side
+  Eigen::MatrixXd rhs(nf, 2), G;
+  // one local/global step from `from`: G = the global solution (free rows)
+  auto local_global = [&](const UV_map& from) {
     rhs = rhs_pin;
     for (std::size_t fi = 0; fi < faces.size(); ++fi) {
       const internal::Face_data& f = faces[fi];
       if (f.rest.is_degenerate()) continue;
-      const Eigen::Matrix2d J = triangle_jacobian(f.rest, uv[f.v[0]], uv[f.v[1]], uv[f.v[2]]);
+      const Eigen::Matrix2d J = triangle_jacobian(f.rest, from[f.v[0]], from[f.v[1]], from[f.v[2]]);
       const Eigen::Matrix2d R = ARAP_energy::closest_rotation(J);
       // d/dw_c of area·1/2|Bᵀw_c - R_c|² contributes area·B R_cᵀ to the rhs
       const Eigen::Matrix<double, 3, 2> C = f.rest.area * (B[fi] * R.transpose());
@@ -166,22 +170,75 @@ Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map
         if (ra >= 0) rhs.row(ra) += C.row(a);
       }
     }
-    if (!solver.solve(rhs, X)) {
+    return solver.solve(rhs, G);
+  };
+  auto write = [&](const Eigen::MatrixXd& X, UV_map& out) {
+    for (int i = 0; i < nf; ++i)
+      out[free_vertex[i]] = X.row(i).transpose();
+  };
+  // Anderson acceleration of the fixed-point map u -> G(u) (Peng et al.
+  // 2018, "Anderson acceleration for geometry optimization and physics
+  // simulation"): the accelerated iterate is kept only when its energy is
+  // below that of the plain local/global step, so the energy stays monotone.
+  const int depth = std::max(0, options.arap_anderson_depth);
+  const Eigen::Index dim = 2 * static_cast<Eigen::Index>(nf);
+  Eigen::MatrixXd dF(dim, depth), dG(dim, depth);
+  Eigen::VectorXd f_prev, g_prev;
+  int stored = 0, next_column = 0, accelerated = 0;
+  Eigen::MatrixXd U(nf, 2);
+  for (int i = 0; i < nf; ++i)
+    U.row(i) = uv[free_vertex[i]].transpose();
+  UV_map uv_plain = uv;
+  bool stopped = E <= floor;
+  if (stopped) r.converged = true;
+  for (int it = 0; it < options.max_iterations && !stopped; ++it) {
+    if (!local_global(uv)) {
       internal::fail(r, Optimizer_status::SOLVER_FAILED,
                      "non-finite solution at iteration " + std::to_string(it));
       break;
     }
-    for (int i = 0; i < nf; ++i) uv[free_vertex[i]] = X.row(i).transpose();
-    const double E_new = internal::raw_energy(energy, faces, uv);
+    write(G, uv_plain);
+    double E_new = internal::raw_energy(energy, faces, uv_plain);
+    bool used_aa = false;
+    if (depth > 0) {
+      const Eigen::Map<const Eigen::VectorXd> g(G.data(), dim), u(U.data(), dim);
+      const Eigen::VectorXd f = g - u;
+      if (f_prev.size() > 0) { // columns 0, 1, ... then a ring buffer
+        dF.col(next_column) = f - f_prev;
+        dG.col(next_column) = g - g_prev;
+        stored = std::min(stored + 1, depth);
+        next_column = (next_column + 1) % depth;
+      }
+      f_prev = f;
+      g_prev = g;
+      if (stored > 0) {
+        const Eigen::VectorXd theta = dF.leftCols(stored).colPivHouseholderQr().solve(f);
+        Eigen::MatrixXd A(nf, 2);
+        Eigen::Map<Eigen::VectorXd>(A.data(), dim) = g - dG.leftCols(stored) * theta;
+        if (theta.allFinite() && A.allFinite()) {
+          write(A, uv);
+          const double E_aa = internal::raw_energy(energy, faces, uv);
+          if (E_aa < E_new) {
+            E_new = E_aa;
+            U = A;
+            used_aa = true;
+            ++accelerated;
+          }
+        }
+      }
+    }
+    if (!used_aa) {
+      uv.swap(uv_plain);
+      U = G;
+    }
     const double decrease = E - E_new;
     E = E_new;
     r.energy_history.push_back(E);
     ++r.iterations;
     if (options.verbose)
-      log << "  iteration " << r.iterations << ": energy " << E << ", " << timer.seconds()
-          << " s\n";
-    if (decrease <= options.relative_energy_tolerance * std::max(std::abs(E), floor) ||
-        E <= floor)
+      log << "  iteration " << r.iterations << ": energy " << E << (used_aa ? " (accelerated)" : "")
+          << ", " << timer.seconds() << " s\n";
+    if (decrease <= options.relative_energy_tolerance * std::max(std::abs(E), floor) || E <= floor)
       r.converged = stopped = true;
   }
   if (r.ok() && !stopped) r.hit_iteration_cap = true;
@@ -190,8 +247,8 @@ Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map
   if (options.verbose)
     log << "arap: " << (r.ok() ? "ok" : r.message) << ", " << r.iterations << " iterations, "
         << (r.converged ? "converged" : "not converged") << (r.hit_iteration_cap ? " (cap)" : "")
-        << ", energy " << r.energy << ", " << r.inverted_triangles
-        << " non-positive triangles, " << r.seconds << " s\n";
+        << " (" << accelerated << " accelerated), energy " << r.energy << ", "
+        << r.inverted_triangles << " non-positive triangles, " << r.seconds << " s\n";
   return r;
 }
 

@@ -74,7 +74,8 @@ far_boundary_pair(const Intrinsic_triangulation<GT>& tr, const std::vector<std::
   std::vector<bool> held(tr.number_of_vertices(), false);
   for (const Face_data& f : faces)
     if (!f.rest.is_degenerate())
-      for (int k = 0; k < 3; ++k) held[f.v[k]] = true;
+      for (int k = 0; k < 3; ++k)
+        held[f.v[k]] = true;
   std::vector<std::size_t> candidates;
   for (std::size_t v : loop)
     if (held[v]) candidates.push_back(v);
@@ -97,14 +98,13 @@ far_boundary_pair(const Intrinsic_triangulation<GT>& tr, const std::vector<std::
 /// Minimizes the conformal energy (`Conformal_energy`, area-weighted) of
 /// `tr` with a free boundary: two vertices are pinned, at (0, 0) and
 /// (d, 0), d their graph distance (`options.conformal_pins`, by default two
-/// boundary vertices far apart that touch a nondegenerate triangle), and the rest follows from one sparse SPD
-/// solve. With `options.normalize_conformal_area` the map is then scaled
-/// about the first pin to the surface area. `uv` is resized to one entry per
-/// vertex; its input values are ignored (the minimizer is unique for given
-/// pins). `reported_energy` is the energy divided by the UV area. Zero-area
-/// triangles contribute no energy and get the weak spring of
-/// `harmonic_map()` in the matrix. Injectivity is not guaranteed (the
-/// free boundary may overlap): see `inverted_triangles`.
+/// boundary vertices far apart that touch a nondegenerate triangle), and the rest follows from one
+/// sparse SPD solve. With `options.normalize_conformal_area` the map is then scaled about the first
+/// pin to the surface area. `uv` is resized to one entry per vertex; its input values are ignored
+/// (the minimizer is unique for given pins). `reported_energy` is the energy divided by the UV
+/// area. Zero-area triangles contribute no energy and get the weak spring of `harmonic_map()` in
+/// the matrix. Injectivity is not guaranteed (the free boundary may overlap): see
+/// `inverted_triangles`.
 template <class GT>
 Optimizer_result conformal_map(const Intrinsic_triangulation<GT>& tr, UV_map& uv,
                                const Optimizer_options& options = Optimizer_options()) {
@@ -140,7 +140,8 @@ Optimizer_result conformal_map(const Intrinsic_triangulation<GT>& tr, UV_map& uv
   uv.assign(n, Eigen::Vector2d::Zero());
   uv[pins[1]] = Eigen::Vector2d(dist, 0.0);
   std::vector<bool> fixed(2 * n, false);
-  for (std::size_t p : pins) fixed[2 * p] = fixed[2 * p + 1] = true;
+  for (std::size_t p : pins)
+    fixed[2 * p] = fixed[2 * p + 1] = true;
   if (internal::quadratic_solve(energy, faces, fixed, options.linear_solver, uv, r)) {
     r.iterations = 1;
     r.converged = true;

@@ -39,7 +39,8 @@ bool place_circle_boundary(const Intrinsic_triangulation<GT>& tr, const Optimize
   if (!place_boundary_on_circle(tr, loop, opt.circle_center, opt.circle_radius, uv))
     return fail(r, Optimizer_status::BORDER_TOO_SHORT, "zero or non-finite boundary length");
   on_boundary.assign(tr.number_of_vertices(), false);
-  for (std::size_t v : loop) on_boundary[v] = true;
+  for (std::size_t v : loop)
+    on_boundary[v] = true;
   return true;
 }
 
@@ -72,16 +73,17 @@ Optimizer_result harmonic_map(const Intrinsic_triangulation<GT>& tr, UV_map& uv,
   const std::vector<internal::Face_data> faces = internal::face_data(tr);
   if (internal::place_circle_boundary(tr, options, uv, fixed, r) &&
       internal::solve_scalar_dirichlet(
-          faces, fixed, [&faces](std::size_t f) { return internal::cotan_stiffness(faces[f].rest); },
-          true, options.linear_solver, uv, r)) {
+          faces, fixed,
+          [&faces](std::size_t f) { return internal::cotan_stiffness(faces[f].rest); }, true,
+          options.linear_solver, uv, r)) {
     r.iterations = 1;
     r.converged = true;
   }
   if (r.ok()) internal::finish_result(energy, tr, faces, uv, timer, r);
   r.seconds = timer.seconds();
   if (options.verbose)
-    internal::log_stream(options) << "harmonic: " << (r.ok() ? "ok" : r.message)
-                                  << ", energy " << r.energy << ", " << r.inverted_triangles
+    internal::log_stream(options) << "harmonic: " << (r.ok() ? "ok" : r.message) << ", energy "
+                                  << r.energy << ", " << r.inverted_triangles
                                   << " non-positive triangles, " << r.seconds << " s\n";
   return r;
 }
@@ -93,11 +95,10 @@ Optimizer_result harmonic_map(const Intrinsic_triangulation<GT>& tr, UV_map& uv,
 /// coordinates coupled). For `Harmonic_energy` it gives `harmonic_map()`'s
 /// result (which is cheaper: one scalar Laplacian).
 template <class DistortionEnergy, class GT>
-Optimizer_result minimize_quadratic_fixed_boundary(const DistortionEnergy& energy,
-                                                   const Intrinsic_triangulation<GT>& tr,
-                                                   UV_map& uv,
-                                                   const Optimizer_options& options =
-                                                       Optimizer_options()) {
+Optimizer_result
+minimize_quadratic_fixed_boundary(const DistortionEnergy& energy,
+                                  const Intrinsic_triangulation<GT>& tr, UV_map& uv,
+                                  const Optimizer_options& options = Optimizer_options()) {
   internal::Wall_timer timer;
   Optimizer_result r;
   if (!internal::check_triangulation(tr, r)) {
@@ -110,7 +111,8 @@ Optimizer_result minimize_quadratic_fixed_boundary(const DistortionEnergy& energ
   const std::vector<internal::Face_data> faces = internal::face_data(tr);
   if (internal::place_circle_boundary(tr, options, uv, on_boundary, r)) {
     std::vector<bool> fixed(2 * uv.size());
-    for (std::size_t v = 0; v < uv.size(); ++v) fixed[2 * v] = fixed[2 * v + 1] = on_boundary[v];
+    for (std::size_t v = 0; v < uv.size(); ++v)
+      fixed[2 * v] = fixed[2 * v + 1] = on_boundary[v];
     if (internal::quadratic_solve(energy, faces, fixed, options.linear_solver, uv, r)) {
       r.iterations = 1;
       r.converged = true;

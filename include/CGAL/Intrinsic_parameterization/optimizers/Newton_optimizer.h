@@ -97,7 +97,8 @@ bool tutte_start(const Intrinsic_triangulation<GT>& tr, const std::vector<Face_d
   if (!t.ok()) return fail(r, t.status, "Tutte start: " + t.message);
   if (opt.normalize_start_area) {
     double A = 0;
-    for (const Face_data& f : faces) A += triangle_uv_area(f.rest, uv[f.v[0]], uv[f.v[1]], uv[f.v[2]]);
+    for (const Face_data& f : faces)
+      A += triangle_uv_area(f.rest, uv[f.v[0]], uv[f.v[1]], uv[f.v[2]]);
     const double S = surface_area(faces);
     if (A > 0 && S > 0) scale_uv(uv, opt.circle_center, std::sqrt(S / A));
   }
@@ -127,7 +128,9 @@ bool tutte_start(const Intrinsic_triangulation<GT>& tr, const std::vector<Face_d
 ///   smallest positive step at which some UV triangle (zero-area intrinsic
 ///   triangles included) degenerates, halved until the Armijo condition
 ///   holds with a finite energy and every triangle is positively oriented
-///   (exact test). Iterates are therefore injective and the energy monotone.
+///   (exact test); a full step accepted at once is then doubled up to three
+///   times while the energy keeps decreasing (`options.newton_extrapolation`).
+///   Iterates are therefore injective and the energy monotone.
 /// - stop: half the Newton decrement -g·d/2 (the predicted decrease) or the
 ///   decrease of an iteration at most `options.relative_energy_tolerance`
 ///   · |E|, or the largest gradient entry at most `options.gradient_tolerance`
@@ -193,7 +196,8 @@ Optimizer_result minimize_projected_newton(const DistortionEnergy& energy,
       const Eigen::Vector2d &a = uv[f.v[0]], &b = uv[f.v[1]], &c = uv[f.v[2]];
       H.add(fi, triangle_energy_hessian(energy, f.rest, a, b, c, project));
       const Eigen::Matrix<double, 6, 1> gf = triangle_energy_gradient(energy, f.rest, a, b, c);
-      for (int k = 0; k < 3; ++k) g.block<2, 1>(2 * f.v[k], 0) += gf.segment<2>(2 * k);
+      for (int k = 0; k < 3; ++k)
+        g.block<2, 1>(2 * f.v[k], 0) += gf.segment<2>(2 * k);
     }
     const double t1 = timer.seconds();
     t_assemble += t1 - t0;
@@ -244,7 +248,8 @@ Optimizer_result minimize_projected_newton(const DistortionEnergy& energy,
     bool accepted = false;
     double E_trial = E;
     for (int ls = 0; ls < 64 && t > 0; ++ls, t *= 0.5) {
-      for (std::size_t v = 0; v < n; ++v) trial[v] = uv[v] + t * d.block<2, 1>(2 * v, 0);
+      for (std::size_t v = 0; v < n; ++v)
+        trial[v] = uv[v] + t * d.block<2, 1>(2 * v, 0);
       if (!internal::all_positively_oriented(faces, trial)) continue;
       E_trial = internal::raw_energy(energy, faces, trial);
       if (std::isfinite(E_trial) && E_trial <= E + options.armijo_constant * t * gd) {
@@ -258,7 +263,8 @@ Optimizer_result minimize_projected_newton(const DistortionEnergy& energy,
     // (Tutte) the Newton model of a barrier underestimates the step.
     if (accepted && t == 1.0 && options.newton_extrapolation) {
       for (double t2x = 2.0; t2x <= 8.0 && t2x <= options.max_step_fraction * t_flip; t2x *= 2) {
-        for (std::size_t v = 0; v < n; ++v) extra[v] = uv[v] + t2x * d.block<2, 1>(2 * v, 0);
+        for (std::size_t v = 0; v < n; ++v)
+          extra[v] = uv[v] + t2x * d.block<2, 1>(2 * v, 0);
         if (!internal::all_positively_oriented(faces, extra)) break;
         const double E2 = internal::raw_energy(energy, faces, extra);
         if (!(E2 < E_trial)) break;
@@ -274,8 +280,8 @@ Optimizer_result minimize_projected_newton(const DistortionEnergy& energy,
       stopped = true;
       break;
     }
-    try_exact = options.newton_exact_hessian_near_convergence && t == 1.0 &&
-                -0.5 * gd <= 1e-3 * scale;
+    try_exact =
+        options.newton_exact_hessian_near_convergence && t == 1.0 && -0.5 * gd <= 1e-3 * scale;
     uv.swap(trial);
     const double decrease = E - E_trial;
     E = E_trial;
@@ -283,10 +289,9 @@ Optimizer_result minimize_projected_newton(const DistortionEnergy& energy,
     ++r.iterations;
     if (options.verbose)
       log << "  iteration " << r.iterations << ": energy " << E << ", step " << t << " (t_flip "
-          << t_flip << "), decrement " << -gd << (exact ? ", exact Hessian" : "") << ", mu "
-          << mu << ", " << timer.seconds()
-          << " s (assembly " << t_assemble << ", factorization " << t_factor << ", line search "
-          << t_search << ")\n";
+          << t_flip << "), decrement " << -gd << (exact ? ", exact Hessian" : "") << ", mu " << mu
+          << ", " << timer.seconds() << " s (assembly " << t_assemble << ", factorization "
+          << t_factor << ", line search " << t_search << ")\n";
     if (decrease <= options.relative_energy_tolerance * std::max(std::abs(E), tiny))
       r.converged = stopped = true;
   }
@@ -303,9 +308,9 @@ Optimizer_result minimize_projected_newton(const DistortionEnergy& energy,
 /// \ingroup PkgIntrinsicParameterizationOptimizers
 /// `minimize_projected_newton()` for the symmetric Dirichlet energy.
 template <class GT>
-Optimizer_result minimize_symmetric_dirichlet(const Intrinsic_triangulation<GT>& tr, UV_map& uv,
-                                              const Optimizer_options& options =
-                                                  Optimizer_options()) {
+Optimizer_result
+minimize_symmetric_dirichlet(const Intrinsic_triangulation<GT>& tr, UV_map& uv,
+                             const Optimizer_options& options = Optimizer_options()) {
   return minimize_projected_newton(Symmetric_Dirichlet_energy(), tr, uv, options);
 }
 

@@ -34,15 +34,17 @@ enum class Optimizer_status {
   INVALID_TRIANGULATION, ///< the triangulation is invalid, empty or has removed elements
   NO_BOUNDARY,           ///< the triangulation has no boundary (not a disk)
   MULTIPLE_BOUNDARIES,   ///< more than one boundary loop (not a disk)
-  BORDER_TOO_SHORT,      ///< fewer than three boundary vertices, or zero or non-finite boundary length
-  UNCONSTRAINED_VERTEX,  ///< a free vertex has no stiffness in a linear system (all faces degenerate)
-  BAD_INITIAL_UV,        ///< the given UV map has the wrong size or a non-finite coordinate
-  INITIAL_UV_INVERTED,   ///< the given start has an inverted or degenerate UV triangle (barrier energy)
-  SOLVER_FAILED,         ///< the sparse factorization failed or produced a non-finite solution
-  NOT_INJECTIVE,         ///< the Tutte embedding has a triangle that is not positively oriented
-  NON_FINITE_ENERGY,     ///< the energy is not finite at the start or at the result
-  UNSUPPORTED_ENERGY,    ///< no optimizer implements this energy's `default_optimizer`
-  INVALID_OPTION         ///< an option is out of range (e.g. a pinned vertex that does not exist)
+  BORDER_TOO_SHORT, ///< fewer than three boundary vertices, or zero or non-finite boundary length
+  UNCONSTRAINED_VERTEX, ///< a free vertex has no stiffness in a linear system (all faces
+                        ///< degenerate)
+  BAD_INITIAL_UV,       ///< the given UV map has the wrong size or a non-finite coordinate
+  INITIAL_UV_INVERTED,  ///< the given start has an inverted or degenerate UV triangle (barrier
+                        ///< energy)
+  SOLVER_FAILED,        ///< the sparse factorization failed or produced a non-finite solution
+  NOT_INJECTIVE,        ///< the Tutte embedding has a triangle that is not positively oriented
+  NON_FINITE_ENERGY,    ///< the energy is not finite at the start or at the result
+  UNSUPPORTED_ENERGY,   ///< no optimizer implements this energy's `default_optimizer`
+  INVALID_OPTION        ///< an option is out of range (e.g. a pinned vertex that does not exist)
 };
 
 /// A message for each `Optimizer_status`.
@@ -131,9 +133,9 @@ struct Optimizer_options {
   double tutte_min_boundary_spacing = 0.01;
 
   /// Conformal: the two pinned vertices (vertex indices; both on the
-  /// boundary is customary). -1 (default): two boundary vertices far apart,
-  /// found by a double sweep of Dijkstra's algorithm over the intrinsic
-  /// edge graph.
+  /// boundary is customary). -1 (default): two boundary vertices far apart
+  /// that touch a nondegenerate triangle, found by a double sweep of
+  /// Dijkstra's algorithm over the intrinsic edge graph.
   std::array<long, 2> conformal_pins = {{-1, -1}};
   /// Conformal: after the solve, scale the map about the first pin so that
   /// its UV area equals the surface area (the reported energy, divided by
@@ -168,14 +170,26 @@ struct Optimizer_options {
   /// scaled about the circle centre so that its UV area equals the surface
   /// area (SD and ARAP are not scale invariant).
   bool normalize_start_area = true;
+  /// ARAP: depth (number of previous iterates) of the Anderson acceleration
+  /// of the local/global iterations; 0 gives plain local/global.
+  int arap_anderson_depth = 5;
 
-  Optimizer_options& set_max_iterations(int n) { max_iterations = n; return *this; }
+  Optimizer_options& set_max_iterations(int n) {
+    max_iterations = n;
+    return *this;
+  }
   Optimizer_options& set_relative_energy_tolerance(double t) {
     relative_energy_tolerance = t;
     return *this;
   }
-  Optimizer_options& set_gradient_tolerance(double t) { gradient_tolerance = t; return *this; }
-  Optimizer_options& set_linear_solver(Linear_solver s) { linear_solver = s; return *this; }
+  Optimizer_options& set_gradient_tolerance(double t) {
+    gradient_tolerance = t;
+    return *this;
+  }
+  Optimizer_options& set_linear_solver(Linear_solver s) {
+    linear_solver = s;
+    return *this;
+  }
   Optimizer_options& set_verbose(bool v, std::ostream* os = nullptr) {
     verbose = v;
     log = os;
@@ -198,13 +212,30 @@ struct Optimizer_options {
     normalize_conformal_area = b;
     return *this;
   }
-  Optimizer_options& set_max_step_fraction(double f) { max_step_fraction = f; return *this; }
-  Optimizer_options& set_armijo_constant(double c) { armijo_constant = c; return *this; }
+  Optimizer_options& set_max_step_fraction(double f) {
+    max_step_fraction = f;
+    return *this;
+  }
+  Optimizer_options& set_armijo_constant(double c) {
+    armijo_constant = c;
+    return *this;
+  }
   Optimizer_options& set_newton_regularization(double r) {
     newton_regularization = r;
     return *this;
   }
-  Optimizer_options& set_normalize_start_area(bool b) { normalize_start_area = b; return *this; }
+  Optimizer_options& set_normalize_start_area(bool b) {
+    normalize_start_area = b;
+    return *this;
+  }
+  Optimizer_options& set_newton_extrapolation(bool b) {
+    newton_extrapolation = b;
+    return *this;
+  }
+  Optimizer_options& set_arap_anderson_depth(int m) {
+    arap_anderson_depth = m;
+    return *this;
+  }
   Optimizer_options& set_newton_exact_hessian_near_convergence(bool b) {
     newton_exact_hessian_near_convergence = b;
     return *this;

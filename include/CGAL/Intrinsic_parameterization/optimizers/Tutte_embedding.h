@@ -61,7 +61,8 @@ Optimizer_result tutte_embedding(const Intrinsic_triangulation<GT>& tr, UV_map& 
     return r;
   }
   std::vector<bool> fixed(n, false);
-  for (std::size_t v : loop) fixed[v] = true;
+  for (std::size_t v : loop)
+    fixed[v] = true;
   const std::vector<internal::Face_data> faces = internal::face_data(tr);
   const Eigen::Matrix3d K = internal::uniform_stiffness();
   if (internal::solve_scalar_dirichlet(
@@ -72,7 +73,8 @@ Optimizer_result tutte_embedding(const Intrinsic_triangulation<GT>& tr, UV_map& 
   }
   double E = 0, A = 0;
   for (const internal::Face_data& f : faces) {
-    for (int a = 0; a < 3; ++a) E += 0.25 * (uv[f.v[a]] - uv[f.v[(a + 1) % 3]]).squaredNorm();
+    for (int a = 0; a < 3; ++a)
+      E += 0.25 * (uv[f.v[a]] - uv[f.v[(a + 1) % 3]]).squaredNorm();
     A += triangle_uv_area(f.rest, uv[f.v[0]], uv[f.v[1]], uv[f.v[2]]);
   }
   r.energy = r.reported_energy = E;

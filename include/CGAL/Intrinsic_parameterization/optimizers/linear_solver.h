@@ -12,7 +12,7 @@
 // always available; CHOLMOD's Cholesky when CGAL_IP_HAVE_CHOLMOD is defined
 // (the CMake target ip_internal_flags does so when it finds it). Measured on
 // the 52k x 52k Newton matrix of libigl_face with Debian's reference BLAS:
-// CHOLMOD simplicial with METIS ordering 0.16-0.20 s per factorization,
+// CHOLMOD simplicial with nested-dissection ordering 0.16-0.24 s per factorization,
 // CHOLMOD supernodal 0.22-0.31 s (it needs an optimized BLAS to pay off),
 // Eigen's SimplicialLDLT (AMD) 0.30 s.
 
@@ -49,8 +49,7 @@ typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Sparse_matrix>> Eigen_LD
 /// Solver traits of CHOLMOD's Cholesky factorization (with
 /// `CGAL_IP_HAVE_CHOLMOD`); simplicial or supernodal, and the ordering, are
 /// set on `solver().cholmod()`.
-typedef CGAL::Eigen_solver_traits<Eigen::CholmodDecomposition<Sparse_matrix>>
-    Cholmod_solver_traits;
+typedef CGAL::Eigen_solver_traits<Eigen::CholmodDecomposition<Sparse_matrix>> Cholmod_solver_traits;
 #endif
 
 /// Whether the solver `s` is compiled in (`Automatic` always is).
@@ -168,8 +167,9 @@ class Sparse_spd_factorization {
 /// (`Linear_solver`); the API of `Sparse_spd_factorization`. A choice that
 /// is not compiled in falls back to Eigen's simplicial LDLT (see `kind()`).
 /// With `many_factorizations` (Newton), CHOLMOD orders by nested dissection
-/// (CHOLMOD_NESDIS: METIS + constrained AMD), whose analysis is slower but whose factor is sparser; otherwise
-/// (one factorization, e.g. a harmonic map) by AMD.
+/// (`CHOLMOD_NESDIS`: METIS and constrained AMD), whose analysis is slower
+/// but whose factor is sparser; otherwise (one factorization, e.g. a
+/// harmonic map) by AMD. Eigen's LDLT always orders by AMD.
 class Sparse_spd_solver {
  public:
   explicit Sparse_spd_solver(Linear_solver s = Linear_solver::Automatic,
@@ -179,8 +179,8 @@ class Sparse_spd_solver {
     cholmod_common& c = m_cholmod.solver_traits().solver().cholmod();
     c.nmethods = 1;
     c.method[0].ordering = many_factorizations ? CHOLMOD_NESDIS : CHOLMOD_AMD;
-    c.supernodal = m_kind == Linear_solver::Cholmod_supernodal ? CHOLMOD_SUPERNODAL
-                                                              : CHOLMOD_SIMPLICIAL;
+    c.supernodal =
+        m_kind == Linear_solver::Cholmod_supernodal ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
     c.print = 0; // a matrix that is not positive definite is reported by the return value
 #else
     (void)many_factorizations;
@@ -188,7 +188,9 @@ class Sparse_spd_solver {
   }
 
   /// The solver actually used.
-  Linear_solver kind() const { return m_kind; }
+  Linear_solver kind() const {
+    return m_kind;
+  }
 
   bool analyze_pattern(const Sparse_matrix& A) {
 #ifdef CGAL_IP_HAVE_CHOLMOD
@@ -202,7 +204,9 @@ class Sparse_spd_solver {
 #endif
     return m_ldlt.factorize(A);
   }
-  bool compute(const Sparse_matrix& A) { return analyze_pattern(A) && factorize(A); }
+  bool compute(const Sparse_matrix& A) {
+    return analyze_pattern(A) && factorize(A);
+  }
   bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) {
 #ifdef CGAL_IP_HAVE_CHOLMOD
     if (is_cholmod()) return m_cholmod.solve(B, X);
@@ -217,7 +221,9 @@ class Sparse_spd_solver {
   }
 
  private:
-  bool is_cholmod() const { return m_kind != Linear_solver::Eigen_simplicial_LDLT; }
+  bool is_cholmod() const {
+    return m_kind != Linear_solver::Eigen_simplicial_LDLT;
+  }
 
   Linear_solver m_kind;
   Sparse_spd_factorization<Eigen_LDLT_solver_traits> m_ldlt;

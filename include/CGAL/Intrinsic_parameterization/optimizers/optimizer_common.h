@@ -125,13 +125,15 @@ void finish_result(const DistortionEnergy& energy, const Intrinsic_triangulation
 
 /// Scales `uv` about `center` by `s`.
 inline void scale_uv(UV_map& uv, const Eigen::Vector2d& center, double s) {
-  for (Eigen::Vector2d& p : uv) p = center + s * (p - center);
+  for (Eigen::Vector2d& p : uv)
+    p = center + s * (p - center);
 }
 
 /// Surface area (sum over nondegenerate faces).
 inline double surface_area(const std::vector<Face_data>& faces) {
   double a = 0;
-  for (const Face_data& f : faces) a += f.rest.area;
+  for (const Face_data& f : faces)
+    a += f.rest.area;
   return a;
 }
 
@@ -180,9 +182,9 @@ bool solve_scalar_dirichlet(const std::vector<Face_data>& faces, const std::vect
                 std::string(linear_solver_name(solver.kind())) +
                     " factorization failed (matrix not positive definite)");
   Eigen::MatrixXd X;
-  if (!solver.solve(rhs, X))
-    return fail(r, Optimizer_status::SOLVER_FAILED, "non-finite solution");
-  for (int i = 0; i < nf; ++i) uv[free_vertex[i]] = X.row(i).transpose();
+  if (!solver.solve(rhs, X)) return fail(r, Optimizer_status::SOLVER_FAILED, "non-finite solution");
+  for (int i = 0; i < nf; ++i)
+    uv[free_vertex[i]] = X.row(i).transpose();
   return true;
 }
 
@@ -229,9 +231,9 @@ bool quadratic_solve(const DistortionEnergy& energy, const std::vector<Face_data
                 std::string(linear_solver_name(solver.kind())) +
                     " factorization failed (matrix not positive definite)");
   Eigen::MatrixXd X;
-  if (!solver.solve(rhs, X))
-    return fail(r, Optimizer_status::SOLVER_FAILED, "non-finite solution");
-  for (int i = 0; i < nf; ++i) uv[free_dof[i] / 2][free_dof[i] % 2] += X(i, 0);
+  if (!solver.solve(rhs, X)) return fail(r, Optimizer_status::SOLVER_FAILED, "non-finite solution");
+  for (int i = 0; i < nf; ++i)
+    uv[free_dof[i] / 2][free_dof[i] % 2] += X(i, 0);
   return true;
 }
 

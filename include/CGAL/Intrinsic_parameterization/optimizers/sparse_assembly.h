@@ -44,10 +44,13 @@ class Face_matrix_assembler {
     // vertex adjacency (self included) in compressed rows, sorted, unique
     std::vector<int> start(nv + 1, 0);
     for (const Face_data& f : faces)
-      for (int a = 0; a < 3; ++a) start[f.v[a] + 1] += 2;
-    for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v] + 1;
+      for (int a = 0; a < 3; ++a)
+        start[f.v[a] + 1] += 2;
+    for (std::size_t v = 0; v < nv; ++v)
+      start[v + 1] += start[v] + 1;
     std::vector<int> adj(start[nv]), fill(start.begin(), start.end() - 1);
-    for (std::size_t v = 0; v < nv; ++v) adj[fill[v]++] = static_cast<int>(v);
+    for (std::size_t v = 0; v < nv; ++v)
+      adj[fill[v]++] = static_cast<int>(v);
     for (const Face_data& f : faces)
       for (int a = 0; a < 3; ++a) {
         adj[fill[f.v[a]]++] = f.v[(a + 1) % 3];
@@ -102,7 +105,8 @@ class Face_matrix_assembler {
         }
       }
     m_diagonal.resize(n_free);
-    for (int i = 0; i < n_free; ++i) m_diagonal[i] = position(i, i);
+    for (int i = 0; i < n_free; ++i)
+      m_diagonal[i] = position(i, i);
   }
 
   void set_zero() { std::fill(values(), values() + m_matrix.nonZeros(), 0.0); }
@@ -122,12 +126,14 @@ class Face_matrix_assembler {
   double diagonal(int i) const { return m_matrix.valuePtr()[m_diagonal[i]]; }
   void add_to_diagonal(double mu) {
     double* v = values();
-    for (int p : m_diagonal) v[p] += mu;
+    for (int p : m_diagonal)
+      v[p] += mu;
   }
   /// Copies the diagonal into `d`.
   void get_diagonal(std::vector<double>& d) const {
     d.resize(m_diagonal.size());
-    for (std::size_t i = 0; i < m_diagonal.size(); ++i) d[i] = m_matrix.valuePtr()[m_diagonal[i]];
+    for (std::size_t i = 0; i < m_diagonal.size(); ++i)
+      d[i] = m_matrix.valuePtr()[m_diagonal[i]];
   }
   /// Sets the diagonal to d_i + mu · max(d_i, floor).
   void set_regularized_diagonal(const std::vector<double>& d, double mu, double floor) {
@@ -137,7 +143,8 @@ class Face_matrix_assembler {
   }
   double trace() const {
     double t = 0;
-    for (int p : m_diagonal) t += m_matrix.valuePtr()[p];
+    for (int p : m_diagonal)
+      t += m_matrix.valuePtr()[p];
     return t;
   }
 
@@ -197,7 +204,8 @@ inline Eigen::Matrix<double, 6, 6> degenerate_triangle_stiffness_2() {
   Eigen::Matrix<double, 6, 6> K = Eigen::Matrix<double, 6, 6>::Zero();
   const Eigen::Matrix3d U = degenerate_triangle_stiffness * uniform_stiffness();
   for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) K(2 * a, 2 * b) = K(2 * a + 1, 2 * b + 1) = U(a, b);
+    for (int b = 0; b < 3; ++b)
+      K(2 * a, 2 * b) = K(2 * a + 1, 2 * b + 1) = U(a, b);
   return K;
 }
 

@@ -87,9 +87,8 @@ std::vector<std::size_t> boundary_loop(const Intrinsic_triangulation<GT>& tr,
 /// vertex. Returns false, changing nothing, if L is zero or not finite.
 template <class GT>
 bool place_boundary_on_circle(const Intrinsic_triangulation<GT>& tr,
-                              const std::vector<std::size_t>& loop,
-                              const Eigen::Vector2d& center, double radius, UV_map& uv,
-                              double min_spacing = 0) {
+                              const std::vector<std::size_t>& loop, const Eigen::Vector2d& center,
+                              double radius, UV_map& uv, double min_spacing = 0) {
   if (loop.empty()) return false;
   const auto& m = tr.mesh();
   std::vector<double> s(loop.size() + 1, 0.0);
@@ -104,7 +103,8 @@ bool place_boundary_on_circle(const Intrinsic_triangulation<GT>& tr,
   if (min_spacing > 0) {
     const double floor = min_spacing * L / static_cast<double>(loop.size());
     std::vector<double> t(s.size(), 0.0);
-    for (std::size_t i = 0; i + 1 < s.size(); ++i) t[i + 1] = t[i] + std::max(s[i + 1] - s[i], floor);
+    for (std::size_t i = 0; i + 1 < s.size(); ++i)
+      t[i + 1] = t[i] + std::max(s[i + 1] - s[i], floor);
     s.swap(t);
     L = s.back();
   }
@@ -212,19 +212,20 @@ template <class DistortionEnergy>
 double raw_energy(const DistortionEnergy& energy, const std::vector<Face_data>& faces,
                   const UV_map& uv) {
   double E = 0;
-  for (const Face_data& f : faces) E += triangle_energy(energy, f.rest, uv[f.v[0]], uv[f.v[1]],
-                                                        uv[f.v[2]]);
+  for (const Face_data& f : faces)
+    E += triangle_energy(energy, f.rest, uv[f.v[0]], uv[f.v[1]], uv[f.v[2]]);
   return E;
 }
 
 template <class DistortionEnergy>
-Eigen::VectorXd energy_gradient(const DistortionEnergy& energy,
-                                const std::vector<Face_data>& faces, const UV_map& uv) {
+Eigen::VectorXd energy_gradient(const DistortionEnergy& energy, const std::vector<Face_data>& faces,
+                                const UV_map& uv) {
   Eigen::VectorXd g = Eigen::VectorXd::Zero(2 * static_cast<Eigen::Index>(uv.size()));
   for (const Face_data& f : faces) {
     const Eigen::Matrix<double, 6, 1> gf =
         triangle_energy_gradient(energy, f.rest, uv[f.v[0]], uv[f.v[1]], uv[f.v[2]]);
-    for (int a = 0; a < 3; ++a) g.segment<2>(2 * f.v[a]) += gf.segment<2>(2 * a);
+    for (int a = 0; a < 3; ++a)
+      g.segment<2>(2 * f.v[a]) += gf.segment<2>(2 * a);
   }
   return g;
 }

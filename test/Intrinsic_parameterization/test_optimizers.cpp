@@ -1,0 +1,782 @@
+// Tests of the position optimizers (optimizers/*.h) on intrinsic
+// triangulations of the repository meshes: exact reproduction of a flat mesh,
+// first- and second-order optimality (gradients from the energy traits vanish
+// at free vertices, perturbations never lower the energy), agreement with
+// CGAL's DCM (same quadratic), no worse than CGAL's LSCM and ARAP, symmetric
+// Dirichlet injective and monotone, warm starts, the sparse solver layer, and
+// error codes on bad input. Disabled cases sweep the shared corpus.
+
+#define BOOST_TEST_MODULE test_optimizers
+#include <boost/test/unit_test.hpp>
+
+#include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
+#include <CGAL/Intrinsic_parameterization/energies/ARAP_energy.h>
+#include <CGAL/Intrinsic_parameterization/energies/Conformal_energy.h>
+#include <CGAL/Intrinsic_parameterization/energies/Harmonic_energy.h>
+#include <CGAL/Intrinsic_parameterization/energies/Symmetric_Dirichlet_energy.h>
+#include <CGAL/Intrinsic_parameterization/optimizers/optimize_positions.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/ARAP_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Discrete_conformal_map_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <Eigen/SparseLU>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace IP = CGAL::Intrinsic_parameterization;
+namespace SMP = CGAL::Surface_mesh_parameterization;
+namespace fs = std::filesystem;
+typedef CGAL::Epick K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef IP::Intrinsic_triangulation<> Tr;
+using Eigen::Vector2d;
+
+namespace {
+
+const std::vector<std::string> kRepoMeshes = {
+    "cgal_alstom_test4_cc0",   "cgal_nefertiti", "cgal_patch-20", "instyx_cathead",
+    "instyx_hemisphere_small", "libigl_grid",    "optcuts_cat",   "trimesh_capsule"};
+
+std::string repo_path(const std::string& name) {
+  return std::string(IP_TEST_DATA) + "/meshes/" + name + ".off";
+}
+
+Mesh load(const std::string& path) {
+  Mesh m;
+  BOOST_REQUIRE_MESSAGE(CGAL::IO::read_polygon_mesh(path, m) && !m.is_empty(),
+                        "cannot read " << path);
+  return m;
+}
+
+bool has_zero_area_face(const Mesh& m) {
+  for (auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    if (CGAL::collinear(m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h)))))
+      return true;
+  }
+  return false;
+}
+
+// Free vertices: boundary fixed (harmonic) or everything but the two
+// vertices with the largest gradient (conformal pins), or all.
+enum class Free { Interior, All_but_two, All };
+
+// max_v |grad_v| over free vertices, times the UV diameter, over max(E, floor):
+// a dimensionless first-order optimality measure.
+template <class Energy>
+double relative_gradient(const Energy& energy, const Tr& tr, const IP::UV_map& uv, Free free) {
+  const Eigen::VectorXd g = IP::energy_gradient(energy, tr, uv);
+  std::vector<double> norms;
+  for (std::size_t v = 0; v < uv.size(); ++v) {
+    if (free == Free::Interior && tr.is_border(tr.vertex(v))) continue;
+    norms.push_back(g.segment<2>(2 * v).norm());
+  }
+  std::sort(norms.begin(), norms.end());
+  if (free == Free::All_but_two) norms.resize(norms.size() - 2);
+  Eigen::AlignedBox2d box;
+  for (const Vector2d& p : uv)
+    box.extend(p);
+  const double E = IP::evaluate_energy(energy, tr, uv).raw;
+  const double floor = 1e-6 * tr.total_area(); // for energies that vanish (flat mesh)
+  return (norms.empty() ? 0.0 : norms.back()) * box.diagonal().norm() / std::max(E, floor);
+}
+
+// Raw energy change when every free vertex moves by a random offset of size
+// `amp` (relative to the UV diameter); minimum over `trials` trials. For a
+// barrier energy, perturbations that make a UV triangle non-positive are
+// outside the feasible set and skipped.
+template <class Energy>
+double min_perturbed_increase(const Energy& energy, const Tr& tr, const IP::UV_map& uv, Free free,
+                              double amp, int trials, unsigned seed) {
+  const double E0 = IP::evaluate_energy(energy, tr, uv).raw;
+  Eigen::AlignedBox2d box;
+  for (const Vector2d& p : uv)
+    box.extend(p);
+  const double a = amp * box.diagonal().norm();
+  // the two pins of the conformal map: the two largest gradients
+  std::vector<bool> pinned(uv.size(), false);
+  if (free == Free::All_but_two) {
+    const Eigen::VectorXd g = IP::energy_gradient(energy, tr, uv);
+    std::vector<std::pair<double, std::size_t>> n;
+    for (std::size_t v = 0; v < uv.size(); ++v)
+      n.emplace_back(g.segment<2>(2 * v).norm(), v);
+    std::sort(n.rbegin(), n.rend());
+    pinned[n[0].second] = pinned[n[1].second] = true;
+  }
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-1, 1);
+  double worst = std::numeric_limits<double>::infinity();
+  for (int t = 0; t < trials; ++t) {
+    IP::UV_map p = uv;
+    for (std::size_t v = 0; v < uv.size(); ++v) {
+      if (pinned[v] || (free == Free::Interior && tr.is_border(tr.vertex(v)))) continue;
+      p[v] += a * Vector2d(U(rng), U(rng));
+    }
+    if (Energy::is_barrier && IP::count_inverted_triangles(tr, p).not_positive() > 0) continue;
+    worst = std::min(worst, IP::evaluate_energy(energy, tr, p).raw - E0);
+  }
+  return worst;
+}
+
+Mesh::Halfedge_index border_halfedge_from_smallest_vertex(const Mesh& m) {
+  Mesh::Halfedge_index best;
+  bool found = false;
+  for (auto h : m.halfedges())
+    if (m.is_border(h) && (!found || m.source(h) < m.source(best))) {
+      best = h;
+      found = true;
+    }
+  return best;
+}
+
+// CGAL's result copied into a UV_map by vertex index.
+IP::UV_map to_uv_map(const Mesh& m, Mesh::Property_map<Mesh::Vertex_index, K::Point_2> uvpm) {
+  IP::UV_map uv(m.number_of_vertices());
+  for (auto v : m.vertices())
+    uv[v.idx()] = Vector2d(uvpm[v].x(), uvpm[v].y());
+  return uv;
+}
+
+bool all_finite(const IP::UV_map& uv) {
+  for (const Vector2d& p : uv)
+    if (!p.allFinite()) return false;
+  return true;
+}
+
+bool is_monotone(const std::vector<double>& h) {
+  for (std::size_t i = 1; i < h.size(); ++i)
+    if (!(h[i] <= h[i - 1])) return false;
+  return true;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------
+// (1) a planar mesh is reproduced up to similarity / rigid motion
+
+BOOST_AUTO_TEST_CASE(flat_grid_reaches_identity) {
+  const Mesh m = load(repo_path("libigl_grid"));
+  for (auto v : m.vertices())
+    BOOST_REQUIRE_EQUAL(m.point(v).z(), 0.0); // planar
+  const Tr tr(m);
+  const double area = tr.total_area();
+
+  // conformal: a similarity of the input, energy ~ 0
+  IP::UV_map uv;
+  IP::Optimizer_result r = IP::conformal_map(tr, uv);
+  BOOST_REQUIRE(r.ok());
+  BOOST_TEST(r.reported_energy < 1e-12);
+  BOOST_TEST(std::abs(r.uv_area - area) < 1e-9 * area); // normalized to the surface area
+  // it is a similarity: all edge lengths scaled by one factor (1 after normalization)
+  double max_dev = 0;
+  for (auto e : tr.mesh().edges()) {
+    const auto h = tr.mesh().halfedge(e);
+    const double l_uv = (uv[tr.mesh().source(h).idx()] - uv[tr.mesh().target(h).idx()]).norm();
+    max_dev = std::max(max_dev, std::abs(l_uv / tr.length(e) - 1));
+  }
+  BOOST_TEST(max_dev < 1e-8);
+
+  // ARAP: from the conformal start, an isometry, energy ~ 0
+  uv.clear();
+  r = IP::arap_local_global(tr, uv);
+  BOOST_REQUIRE(r.ok());
+  BOOST_TEST(r.converged);
+  BOOST_TEST(r.energy < 1e-12 * area);
+
+  // symmetric Dirichlet from Tutte: the isometry, energy 2 · area
+  uv.clear();
+  r = IP::minimize_symmetric_dirichlet(tr, uv);
+  BOOST_REQUIRE(r.ok());
+  BOOST_TEST(r.converged);
+  BOOST_TEST(std::abs(r.energy - 2 * area) <= 1e-6 * 2 * area);
+  BOOST_TEST(r.inverted_triangles == 0u);
+
+  // harmonic with the circle boundary: the interior gradient vanishes
+  r = IP::harmonic_map(tr, uv);
+  BOOST_REQUIRE(r.ok());
+  BOOST_TEST(relative_gradient(IP::Harmonic_energy(), tr, uv, Free::Interior) < 1e-10);
+  // and its boundary is on CGAL's circle (centre (0.5, 0.5), radius 0.5)
+  for (std::size_t v = 0; v < uv.size(); ++v)
+    if (tr.is_border(tr.vertex(v)))
+      BOOST_TEST(std::abs((uv[v] - Vector2d(0.5, 0.5)).norm() - 0.5) < 1e-15);
+}
+
+// ---------------------------------------------------------------------------
+// (2) optimality at the result for every energy
+
+BOOST_AUTO_TEST_CASE(gradient_vanishes_and_perturbations_do_not_help) {
+  for (const std::string& name : kRepoMeshes) {
+    BOOST_TEST_CONTEXT(name) {
+      const Mesh m = load(repo_path(name));
+      const Tr tr(m);
+      IP::UV_map uv;
+      // harmonic: minimizer of a convex quadratic over the interior
+      IP::Optimizer_result r = IP::harmonic_map(tr, uv);
+      BOOST_REQUIRE(r.ok());
+      const double gh = relative_gradient(IP::Harmonic_energy(), tr, uv, Free::Interior);
+      BOOST_TEST(gh < 1e-8);
+      BOOST_TEST(min_perturbed_increase(IP::Harmonic_energy(), tr, uv, Free::Interior, 1e-4, 5,
+                                        1) >= -1e-14 * r.energy);
+      // conformal: all but the two pins
+      r = IP::conformal_map(tr, uv);
+      BOOST_REQUIRE(r.ok());
+      const double gc = relative_gradient(IP::Conformal_energy(), tr, uv, Free::All_but_two);
+      BOOST_TEST(gc < 1e-6);
+      BOOST_TEST(min_perturbed_increase(IP::Conformal_energy(), tr, uv, Free::All_but_two, 1e-4, 5,
+                                        2) >= -1e-12 * r.energy);
+      // symmetric Dirichlet: free boundary, all vertices. Zero-area triangles
+      // carry no energy but are kept positively oriented: there the result
+      // is a constrained minimum, with a gradient at their vertices.
+      uv.clear();
+      r = IP::minimize_symmetric_dirichlet(tr, uv);
+      BOOST_REQUIRE(r.ok());
+      BOOST_TEST(r.converged);
+      const double gs = relative_gradient(IP::Symmetric_Dirichlet_energy(), tr, uv, Free::All);
+      if (!has_zero_area_face(m)) BOOST_TEST(gs < 1e-3);
+      BOOST_TEST(min_perturbed_increase(IP::Symmetric_Dirichlet_energy(), tr, uv, Free::All, 1e-6,
+                                        5, 3) >= -1e-12 * r.energy);
+      // ARAP: free boundary, all vertices
+      uv.clear();
+      r = IP::arap_local_global(tr, uv);
+      BOOST_REQUIRE(r.ok());
+      const double ga = relative_gradient(IP::ARAP_energy(), tr, uv, Free::All);
+      BOOST_TEST(ga < (r.converged ? 1e-2 : 1.0));
+      BOOST_TEST(is_monotone(r.energy_history));
+      BOOST_TEST(min_perturbed_increase(IP::ARAP_energy(), tr, uv, Free::All, 1e-5, 5, 4) >=
+                 -1e-9 * r.energy);
+      BOOST_TEST_MESSAGE(name << ": relative gradients harmonic " << gh << ", conformal " << gc
+                              << ", SD " << gs << ", ARAP " << ga << " (" << r.iterations
+                              << " ARAP iterations" << (r.converged ? "" : ", cap") << ")");
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------
+// (3) harmonic = CGAL's discrete conformal map with the same circle
+
+BOOST_AUTO_TEST_CASE(harmonic_equals_cgal_dcm) {
+  typedef SMP::Circular_border_arc_length_parameterizer_3<Mesh> Border;
+  typedef CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType>>
+      LU;
+  typedef SMP::Discrete_conformal_map_parameterizer_3<Mesh, Border, LU> DCM;
+  int compared = 0;
+  for (const std::string& name : kRepoMeshes) {
+    BOOST_TEST_CONTEXT(name) {
+      Mesh m = load(repo_path(name));
+      if (has_zero_area_face(m)) continue; // CGAL's cotangents are undefined there
+      const Tr tr(m);
+      IP::UV_map uv;
+      const IP::Optimizer_result r = IP::harmonic_map(tr, uv);
+      BOOST_REQUIRE(r.ok());
+      auto uvpm = m.add_property_map<Mesh::Vertex_index, K::Point_2>("v:uv").first;
+      const SMP::Error_code err =
+          SMP::parameterize(m, DCM(), border_halfedge_from_smallest_vertex(m), uvpm);
+      BOOST_REQUIRE(err == SMP::OK);
+      const IP::UV_map cgal = to_uv_map(m, uvpm);
+      double d = 0;
+      for (std::size_t v = 0; v < uv.size(); ++v)
+        d = std::max(d, (uv[v] - cgal[v]).norm());
+      BOOST_TEST(d < 1e-8);
+      BOOST_TEST_MESSAGE(name << ": max |harmonic - CGAL DCM| = " << d);
+      ++compared;
+    }
+  }
+  BOOST_TEST(compared >= 6);
+}
+
+// ---------------------------------------------------------------------------
+// (4) no worse than CGAL's LSCM (conformal energy) and ARAP (ARAP energy)
+
+BOOST_AUTO_TEST_CASE(not_worse_than_cgal_lscm_and_arap) {
+  int compared_lscm = 0, compared_arap = 0;
+  for (const std::string& name : kRepoMeshes) {
+    BOOST_TEST_CONTEXT(name) {
+      Mesh m = load(repo_path(name));
+      if (has_zero_area_face(m)) continue;
+      const Tr tr(m);
+      auto uvpm = m.add_property_map<Mesh::Vertex_index, K::Point_2>("v:uv").first;
+      const auto bhd = border_halfedge_from_smallest_vertex(m);
+      {
+        IP::UV_map uv;
+        const IP::Optimizer_result r = IP::conformal_map(tr, uv);
+        BOOST_REQUIRE(r.ok());
+        const SMP::Error_code err =
+            SMP::parameterize(m, SMP::LSCM_parameterizer_3<Mesh>(), bhd, uvpm);
+        const IP::UV_map cgal = to_uv_map(m, uvpm);
+        if (err == SMP::OK && all_finite(cgal) &&
+            IP::count_inverted_triangles(tr, cgal).not_positive() == 0) {
+          const double ec = IP::evaluate_energy(IP::Conformal_energy(), tr, cgal).reported;
+          BOOST_TEST(r.reported_energy <= ec * (1 + 1e-9));
+          BOOST_TEST_MESSAGE(name << ": conformal (reported) ours " << r.reported_energy
+                                  << ", CGAL LSCM " << ec);
+          ++compared_lscm;
+        }
+      }
+      if (m.number_of_faces() <= 2000) { // CGAL's ARAP refactorizes every iteration: slow
+        IP::UV_map uv;
+        const IP::Optimizer_result r = IP::arap_local_global(tr, uv);
+        BOOST_REQUIRE(r.ok());
+        const SMP::Error_code err =
+            SMP::parameterize(m, SMP::ARAP_parameterizer_3<Mesh>(), bhd, uvpm);
+        const IP::UV_map cgal = to_uv_map(m, uvpm);
+        if (err == SMP::OK && all_finite(cgal) &&
+            IP::count_inverted_triangles(tr, cgal).not_positive() == 0) {
+          const double ea = IP::evaluate_energy(IP::ARAP_energy(), tr, cgal).raw;
+          BOOST_TEST(r.energy <= ea * (1 + 1e-9));
+          BOOST_TEST_MESSAGE(name << ": ARAP ours " << r.energy << " (" << r.iterations
+                                  << " iterations), CGAL ARAP " << ea);
+          ++compared_arap;
+        }
+      }
+    }
+  }
+  BOOST_TEST(compared_lscm >= 4);
+  BOOST_TEST(compared_arap >= 3);
+}
+
+// ---------------------------------------------------------------------------
+// (5) symmetric Dirichlet: injective, finite, monotone on every repository mesh
+
+BOOST_AUTO_TEST_CASE(symmetric_dirichlet_injective_and_monotone) {
+  for (const std::string& name : kRepoMeshes) {
+    BOOST_TEST_CONTEXT(name) {
+      const Tr tr(load(repo_path(name)));
+      IP::UV_map uv;
+      const IP::Optimizer_result t = IP::tutte_embedding(tr, uv);
+      BOOST_REQUIRE(t.ok());
+      BOOST_TEST(IP::count_inverted_triangles(tr, uv).not_positive() == 0u);
+      uv.clear();
+      const IP::Optimizer_result r = IP::minimize_symmetric_dirichlet(tr, uv);
+      BOOST_REQUIRE_MESSAGE(r.ok(), r.message);
+      BOOST_TEST(r.converged);
+      BOOST_TEST(!r.hit_iteration_cap);
+      BOOST_TEST(r.inverted_triangles == 0u);
+      BOOST_TEST(IP::count_inverted_triangles(tr, uv).not_positive() == 0u);
+      BOOST_TEST(std::isfinite(r.energy));
+      BOOST_TEST(r.energy >= 2 * tr.total_area() * (1 - 1e-12)); // D >= 2
+      BOOST_TEST(is_monotone(r.energy_history));
+      BOOST_TEST(r.energy_history.size() == static_cast<std::size_t>(r.iterations) + 1);
+      BOOST_TEST(r.energy == r.energy_history.back());
+      BOOST_TEST_MESSAGE(name << ": SD " << r.energy << " (" << r.energy / tr.total_area()
+                              << " x area), " << r.iterations << " iterations, " << r.seconds
+                              << " s");
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------
+// (6) warm start from a converged result
+
+BOOST_AUTO_TEST_CASE(warm_start_from_converged_result) {
+  for (const char* name : {"cgal_nefertiti", "optcuts_cat", "cgal_patch-20"}) {
+    BOOST_TEST_CONTEXT(name) {
+      const Tr tr(load(repo_path(name)));
+      IP::UV_map uv;
+      IP::Optimizer_result a = IP::minimize_symmetric_dirichlet(tr, uv);
+      BOOST_REQUIRE(a.ok() && a.converged);
+      IP::Optimizer_result b = IP::minimize_symmetric_dirichlet(tr, uv);
+      BOOST_REQUIRE(b.ok());
+      BOOST_TEST(b.converged);
+      BOOST_TEST(b.iterations <= 2);
+      BOOST_TEST(std::abs(b.energy - a.energy) <= 1e-9 * a.energy);
+
+      uv.clear();
+      a = IP::arap_local_global(tr, uv);
+      BOOST_REQUIRE(a.ok() && a.converged);
+      b = IP::arap_local_global(tr, uv);
+      BOOST_REQUIRE(b.ok());
+      BOOST_TEST(b.converged);
+      BOOST_TEST(b.iterations <= 2);
+      BOOST_TEST(b.energy <= a.energy * (1 + 1e-12));
+      BOOST_TEST(std::abs(b.energy - a.energy) <= 1e-8 * a.energy);
+
+      // the quadratic ones re-solve: same result whatever the input UVs
+      a = IP::conformal_map(tr, uv);
+      const IP::UV_map first = uv;
+      for (Vector2d& p : uv)
+        p = Vector2d(3, -1);
+      b = IP::conformal_map(tr, uv);
+      BOOST_TEST(b.reported_energy == a.reported_energy);
+      BOOST_TEST(uv == first);
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------
+// options: plain local/global vs Anderson acceleration, solver choice in Newton
+
+BOOST_AUTO_TEST_CASE(arap_acceleration_and_newton_solvers) {
+  const Tr tr(load(repo_path("optcuts_cat")));
+  IP::UV_map a, b;
+  const IP::Optimizer_result plain =
+      IP::arap_local_global(tr, a, IP::Optimizer_options().set_arap_anderson_depth(0));
+  const IP::Optimizer_result fast = IP::arap_local_global(tr, b);
+  BOOST_REQUIRE(plain.ok() && fast.ok());
+  BOOST_TEST(is_monotone(plain.energy_history));
+  BOOST_TEST(is_monotone(fast.energy_history));
+  BOOST_TEST(plain.converged);
+  BOOST_TEST(fast.converged);
+  BOOST_TEST(fast.iterations < plain.iterations);
+  BOOST_TEST(std::abs(fast.energy - plain.energy) <= 1e-5 * plain.energy);
+  BOOST_TEST_MESSAGE("optcuts_cat ARAP: plain " << plain.energy << " in " << plain.iterations
+                                                << " iterations, accelerated " << fast.energy
+                                                << " in " << fast.iterations);
+
+  a.clear();
+  b.clear();
+  const IP::Optimizer_result ldlt = IP::minimize_symmetric_dirichlet(
+      tr, a, IP::Optimizer_options().set_linear_solver(IP::Linear_solver::Eigen_simplicial_LDLT));
+  const IP::Optimizer_result dflt = IP::minimize_symmetric_dirichlet(tr, b);
+  BOOST_REQUIRE(ldlt.ok() && dflt.ok());
+  BOOST_TEST(std::abs(ldlt.energy - dflt.energy) <= 1e-8 * dflt.energy);
+  // without the exact Hessian and the extrapolation: same minimum, more iterations
+  a.clear();
+  const IP::Optimizer_result basic =
+      IP::minimize_symmetric_dirichlet(tr, a,
+                                       IP::Optimizer_options()
+                                           .set_newton_exact_hessian_near_convergence(false)
+                                           .set_newton_extrapolation(false));
+  BOOST_REQUIRE(basic.ok());
+  BOOST_TEST(basic.converged);
+  BOOST_TEST(basic.inverted_triangles == 0u);
+  BOOST_TEST(std::abs(basic.energy - dflt.energy) <= 1e-6 * dflt.energy);
+  BOOST_TEST_MESSAGE("optcuts_cat SD: " << dflt.iterations << " iterations, " << basic.iterations
+                                        << " without exact Hessian and extrapolation");
+}
+
+// ---------------------------------------------------------------------------
+// dispatch on Energy::default_optimizer, user energies
+
+namespace {
+// A user energy without an optimizer of its kind.
+struct Local_global_user_energy : IP::Harmonic_energy {
+  static constexpr IP::Optimizer_kind default_optimizer = IP::Optimizer_kind::Local_global;
+  static const char* name() { return "user_local_global"; }
+};
+// A user quadratic energy on a fixed boundary (twice the harmonic energy).
+struct Double_harmonic_energy : IP::Harmonic_energy {
+  static const char* name() { return "double_harmonic"; }
+  double density(const Eigen::Matrix2d& J) const { return J.squaredNorm(); }
+  Eigen::Matrix2d density_gradient(const Eigen::Matrix2d& J) const { return 2 * J; }
+  Eigen::Matrix4d density_hessian(const Eigen::Matrix2d&, bool) const {
+    return 2 * Eigen::Matrix4d::Identity();
+  }
+};
+} // namespace
+
+BOOST_AUTO_TEST_CASE(optimize_positions_dispatches_on_the_energy) {
+  const Tr tr(load(repo_path("instyx_cathead")));
+  IP::UV_map a, b;
+  IP::Optimizer_result ra = IP::optimize_positions(IP::Harmonic_energy(), tr, a);
+  IP::Optimizer_result rb = IP::harmonic_map(tr, b);
+  BOOST_TEST(ra.energy == rb.energy);
+  // generic fixed-boundary quadratic path = harmonic map
+  IP::UV_map c;
+  const IP::Optimizer_result rc = IP::optimize_positions(Double_harmonic_energy(), tr, c);
+  BOOST_REQUIRE(rc.ok());
+  double d = 0;
+  for (std::size_t v = 0; v < c.size(); ++v)
+    d = std::max(d, (c[v] - b[v]).norm());
+  BOOST_TEST(d < 1e-10);
+  BOOST_TEST(std::abs(rc.energy - 2 * rb.energy) < 1e-10 * rb.energy);
+
+  a.clear();
+  b.clear();
+  ra = IP::optimize_positions(IP::Conformal_energy(), tr, a);
+  rb = IP::conformal_map(tr, b);
+  BOOST_TEST(ra.reported_energy == rb.reported_energy);
+  a.clear();
+  b.clear();
+  ra = IP::optimize_positions(IP::Symmetric_Dirichlet_energy(), tr, a);
+  rb = IP::minimize_symmetric_dirichlet(tr, b);
+  BOOST_TEST(ra.energy == rb.energy);
+  a.clear();
+  b.clear();
+  ra = IP::optimize_positions(IP::ARAP_energy(), tr, a);
+  rb = IP::arap_local_global(tr, b);
+  BOOST_TEST(ra.energy == rb.energy);
+  a.clear();
+  ra = IP::optimize_positions(Local_global_user_energy(), tr, a);
+  BOOST_TEST(ra.status == IP::Optimizer_status::UNSUPPORTED_ENERGY);
+}
+
+// ---------------------------------------------------------------------------
+// the sparse SPD solver layer
+
+BOOST_AUTO_TEST_CASE(sparse_spd_solver_analyze_once_factorize_many) {
+  // 1D Laplacian + shift: SPD, tridiagonal
+  const int n = 50;
+  std::vector<IP::Linear_solver> kinds = {IP::Linear_solver::Eigen_simplicial_LDLT};
+  if (IP::is_linear_solver_available(IP::Linear_solver::Cholmod_simplicial)) {
+    kinds.push_back(IP::Linear_solver::Cholmod_simplicial);
+    kinds.push_back(IP::Linear_solver::Cholmod_supernodal);
+  }
+  for (IP::Linear_solver kind : kinds) {
+    BOOST_TEST_CONTEXT(IP::linear_solver_name(kind)) {
+      IP::Sparse_spd_solver solver(kind);
+      BOOST_TEST(solver.kind() == kind);
+      auto matrix = [n](double shift) {
+        std::vector<Eigen::Triplet<double>> t;
+        for (int i = 0; i < n; ++i) {
+          t.emplace_back(i, i, 2 + shift);
+          if (i > 0) t.emplace_back(i, i - 1, -1);
+          if (i + 1 < n) t.emplace_back(i, i + 1, -1);
+        }
+        IP::Sparse_matrix A(n, n);
+        A.setFromTriplets(t.begin(), t.end());
+        return A;
+      };
+      BOOST_REQUIRE(solver.analyze_pattern(matrix(0.1)));
+      for (double shift : {0.1, 1.0, 10.0}) {
+        const IP::Sparse_matrix A = matrix(shift);
+        BOOST_REQUIRE(solver.factorize(A));
+        const Eigen::MatrixXd B = Eigen::MatrixXd::Random(n, 2);
+        Eigen::MatrixXd X;
+        BOOST_REQUIRE(solver.solve(B, X));
+        BOOST_TEST((A * X - B).norm() < 1e-12 * B.norm());
+      }
+      // indefinite: refused
+      BOOST_TEST(!solver.factorize(matrix(-3.0)));
+    }
+  }
+  // the harmonic maps agree across solvers
+  const Tr tr(load(repo_path("cgal_nefertiti")));
+  IP::UV_map ref;
+  IP::harmonic_map(tr, ref, IP::Optimizer_options().set_linear_solver(kinds[0]));
+  for (IP::Linear_solver kind : kinds) {
+    IP::UV_map uv;
+    BOOST_REQUIRE(IP::harmonic_map(tr, uv, IP::Optimizer_options().set_linear_solver(kind)).ok());
+    double d = 0;
+    for (std::size_t v = 0; v < uv.size(); ++v)
+      d = std::max(d, (uv[v] - ref[v]).norm());
+    BOOST_TEST(d < 1e-12);
+  }
+}
+
+// ---------------------------------------------------------------------------
+// bad or degenerate input: error codes naming the element, never NaN
+
+BOOST_AUTO_TEST_CASE(bad_input_reports_errors) {
+  const Tr tr(load(repo_path("instyx_hemisphere_small")));
+  IP::UV_map uv;
+  BOOST_REQUIRE(IP::minimize_symmetric_dirichlet(tr, uv).ok());
+  const IP::UV_map good = uv;
+
+  // wrong size / non-finite start
+  uv.resize(5);
+  IP::Optimizer_result r = IP::minimize_symmetric_dirichlet(tr, uv);
+  BOOST_TEST(r.status == IP::Optimizer_status::BAD_INITIAL_UV);
+  uv = good;
+  uv[7].x() = std::numeric_limits<double>::quiet_NaN();
+  r = IP::arap_local_global(tr, uv);
+  BOOST_TEST(r.status == IP::Optimizer_status::BAD_INITIAL_UV);
+  BOOST_TEST(r.message.find("vertex 7") != std::string::npos);
+
+  // a mirrored (inverted) start for the barrier energy
+  uv = good;
+  for (Vector2d& p : uv)
+    p.x() = -p.x();
+  r = IP::minimize_symmetric_dirichlet(tr, uv);
+  BOOST_TEST(r.status == IP::Optimizer_status::INITIAL_UV_INVERTED);
+  BOOST_TEST(r.message.find("face 0") != std::string::npos);
+  // ARAP accepts it (finite everywhere) and does not produce NaN
+  r = IP::arap_local_global(tr, uv);
+  BOOST_TEST(r.ok());
+  BOOST_TEST(std::isfinite(r.energy));
+
+  // one flipped triangle
+  uv = good;
+  {
+    const auto h = tr.mesh().halfedge(*tr.mesh().faces().begin());
+    std::swap(uv[tr.mesh().source(h).idx()], uv[tr.mesh().target(h).idx()]);
+  }
+  r = IP::minimize_symmetric_dirichlet(tr, uv);
+  BOOST_TEST(r.status == IP::Optimizer_status::INITIAL_UV_INVERTED);
+
+  // bad conformal pins
+  r = IP::conformal_map(tr, uv, IP::Optimizer_options().set_conformal_pins(3, 3));
+  BOOST_TEST(r.status == IP::Optimizer_status::INVALID_OPTION);
+  r = IP::conformal_map(tr, uv, IP::Optimizer_options().set_conformal_pins(0, 100000));
+  BOOST_TEST(r.status == IP::Optimizer_status::INVALID_OPTION);
+  // explicit pins work
+  r = IP::conformal_map(tr, uv, IP::Optimizer_options().set_conformal_pins(0, 1));
+  BOOST_TEST(r.ok());
+
+  // no boundary / two boundaries / not a valid triangulation
+  const std::string bad = std::string(IP_TEST_DATA) + "/bad/";
+  for (const auto& c :
+       {std::make_pair("no_boundary.off", IP::Optimizer_status::NO_BOUNDARY),
+        std::make_pair("multiple_boundaries.off", IP::Optimizer_status::MULTIPLE_BOUNDARIES)}) {
+    BOOST_TEST_CONTEXT(c.first) {
+      const Tr t(load(bad + c.first));
+      IP::UV_map u;
+      BOOST_TEST(IP::harmonic_map(t, u).status == c.second);
+      BOOST_TEST(IP::conformal_map(t, u).status == c.second);
+      BOOST_TEST(IP::tutte_embedding(t, u).status == c.second);
+      u.clear();
+      BOOST_TEST(IP::minimize_symmetric_dirichlet(t, u).status == c.second);
+      u.clear();
+      BOOST_TEST(IP::arap_local_global(t, u).status == c.second);
+    }
+  }
+  {
+    Mesh m = load(repo_path("instyx_hemisphere_small"));
+    m.add_vertex(K::Point_3(9, 9, 9)); // used by no face
+    const Tr t(m);
+    IP::UV_map u;
+    r = IP::harmonic_map(t, u);
+    BOOST_TEST(r.status == IP::Optimizer_status::INVALID_TRIANGULATION);
+    BOOST_TEST(r.message.find("vertex 58") != std::string::npos);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(zero_area_triangles_are_handled) {
+  // trimesh_capsule: 200 exactly zero-area triangles at the poles, chains of
+  // coincident boundary vertices (zero-length boundary edges)
+  const Mesh m = load(repo_path("trimesh_capsule"));
+  BOOST_REQUIRE(has_zero_area_face(m));
+  const Tr tr(m);
+  IP::UV_map uv;
+  IP::Optimizer_result r = IP::harmonic_map(tr, uv);
+  BOOST_TEST(r.ok());
+  BOOST_TEST(std::isfinite(r.energy));
+  BOOST_TEST(all_finite(uv));
+  r = IP::conformal_map(tr, uv);
+  BOOST_TEST(r.ok());
+  BOOST_TEST(std::isfinite(r.reported_energy));
+  BOOST_TEST(all_finite(uv));
+  r = IP::tutte_embedding(tr, uv);
+  BOOST_TEST(r.ok()); // distinct boundary points despite zero-length boundary edges
+  BOOST_TEST(IP::count_inverted_triangles(tr, uv).not_positive() == 0u);
+  // without the minimum spacing, coincident boundary points: reported, not hidden
+  r = IP::tutte_embedding(tr, uv, IP::Optimizer_options().set_tutte_min_boundary_spacing(0));
+  BOOST_TEST(r.status == IP::Optimizer_status::NOT_INJECTIVE);
+  BOOST_TEST(r.message.find("face") != std::string::npos);
+  uv.clear();
+  r = IP::arap_local_global(tr, uv);
+  BOOST_TEST(r.ok());
+  BOOST_TEST(std::isfinite(r.energy));
+  BOOST_TEST(all_finite(uv));
+}
+
+// ---------------------------------------------------------------------------
+// disabled by default: timing target and corpus sweep
+
+BOOST_AUTO_TEST_CASE(libigl_face_symmetric_dirichlet_timing, *boost::unit_test::disabled()) {
+  const std::string path = std::string(IP_SHARED_MESHES) + "/libigl_face.off";
+  if (!fs::exists(path)) {
+    BOOST_TEST_MESSAGE("skipped: " << path << " not found");
+    return;
+  }
+  const Tr tr(load(path));
+  IP::UV_map uv;
+  const IP::Optimizer_result r =
+      IP::minimize_symmetric_dirichlet(tr, uv, IP::Optimizer_options().set_verbose(true));
+  BOOST_TEST(r.ok());
+  BOOST_TEST(r.converged);
+  BOOST_TEST(r.inverted_triangles == 0u);
+  BOOST_TEST_MESSAGE("libigl_face (" << tr.number_of_faces() << " faces): SD " << r.energy << ", "
+                                     << r.iterations << " iterations, " << r.seconds << " s");
+}
+
+BOOST_AUTO_TEST_CASE(corpus_symmetric_dirichlet, *boost::unit_test::disabled()) {
+  const fs::path dir(IP_SHARED_MESHES);
+  if (!fs::is_directory(dir)) {
+    BOOST_TEST_MESSAGE("skipped: " << dir << " not found");
+    return;
+  }
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".off") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  const auto t0 = std::chrono::steady_clock::now();
+  int failures = 0, not_converged = 0;
+  for (const fs::path& p : files) {
+    BOOST_TEST_CONTEXT(p.filename().string()) {
+      const Tr tr(load(p.string()));
+      IP::UV_map uv;
+      const IP::Optimizer_result r = IP::minimize_symmetric_dirichlet(tr, uv);
+      const std::size_t inverted = r.ok() ? IP::count_inverted_triangles(tr, uv).not_positive() : 0;
+      const bool ok =
+          r.ok() && inverted == 0 && std::isfinite(r.energy) && is_monotone(r.energy_history);
+      BOOST_TEST(ok);
+      if (!ok) ++failures;
+      if (!r.converged) ++not_converged;
+      BOOST_TEST_MESSAGE(p.filename().string()
+                         << ": " << tr.number_of_faces() << " faces, "
+                         << (r.ok() ? "ok" : r.message) << ", SD/area "
+                         << r.energy / tr.total_area() << ", " << r.iterations << " iterations"
+                         << (r.converged ? "" : " (not converged)") << ", " << inverted
+                         << " inverted, " << r.seconds << " s");
+    }
+  }
+  BOOST_TEST_MESSAGE("corpus: " << files.size() << " meshes, " << failures << " failures, "
+                                << not_converged << " not converged, " << seconds_since(t0)
+                                << " s");
+}
+
+BOOST_AUTO_TEST_CASE(corpus_all_optimizers, *boost::unit_test::disabled()) {
+  const fs::path dir(IP_SHARED_MESHES);
+  if (!fs::is_directory(dir)) {
+    BOOST_TEST_MESSAGE("skipped: " << dir << " not found");
+    return;
+  }
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".off") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  const auto t0 = std::chrono::steady_clock::now();
+  double t_h = 0, t_c = 0, t_a = 0;
+  int arap_cap = 0;
+  for (const fs::path& p : files) {
+    BOOST_TEST_CONTEXT(p.filename().string()) {
+      const Tr tr(load(p.string()));
+      IP::UV_map uv;
+      const IP::Optimizer_result h = IP::harmonic_map(tr, uv);
+      BOOST_TEST(h.ok());
+      BOOST_TEST(std::isfinite(h.energy));
+      BOOST_TEST(all_finite(uv));
+      const IP::Optimizer_result c = IP::conformal_map(tr, uv);
+      BOOST_TEST(c.ok());
+      BOOST_TEST(std::isfinite(c.reported_energy));
+      BOOST_TEST(all_finite(uv));
+      uv.clear();
+      const IP::Optimizer_result a = IP::arap_local_global(tr, uv);
+      BOOST_TEST(a.ok());
+      BOOST_TEST(std::isfinite(a.energy));
+      BOOST_TEST(all_finite(uv));
+      BOOST_TEST(is_monotone(a.energy_history));
+      arap_cap += a.hit_iteration_cap ? 1 : 0;
+      t_h += h.seconds;
+      t_c += c.seconds;
+      t_a += a.seconds;
+      BOOST_TEST_MESSAGE(p.filename().string()
+                         << ": harmonic " << h.energy << " (" << h.inverted_triangles
+                         << " inv), conformal " << c.reported_energy << " (" << c.inverted_triangles
+                         << " inv), ARAP " << a.energy << " (" << a.iterations << " it"
+                         << (a.hit_iteration_cap ? ", cap" : "") << ", " << a.inverted_triangles
+                         << " inv, " << a.seconds << " s)");
+    }
+  }
+  BOOST_TEST_MESSAGE("corpus: " << files.size() << " meshes, harmonic " << t_h << " s, conformal "
+                                << t_c << " s, ARAP " << t_a << " s (" << arap_cap
+                                << " at the cap), total " << seconds_since(t0) << " s");
+}
