@@ -1,0 +1,546 @@
+// Benchmark (not a test): the position optimizers alone, on the input
+// triangulation of every mesh of a directory (default: the shared corpus),
+// against CGAL 5.5's Surface_mesh_parameterization with default settings:
+//   harmonic_map()          vs Discrete_conformal_map_parameterizer_3 (circular arc-length border)
+//   conformal_map()         vs LSCM_parameterizer_3
+//   arap_local_global()     vs ARAP_parameterizer_3
+//   projected Newton on the symmetric Dirichlet energy (no CGAL counterpart).
+// Every result, ours and CGAL's, is evaluated with OUR `evaluate_energy()` on
+// the input triangulation (reporting convention: conformal divided by the UV
+// area) and checked with the exact `count_inverted_triangles()`. Times are
+// medians over --runs runs, the methods interleaved within each run so that
+// the load of the (shared) machine hits both sides of a ratio alike.
+#include <CGAL/Intrinsic_parameterization/IO/read_mesh.h>
+#include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
+#include <CGAL/Intrinsic_parameterization/energies/ARAP_energy.h>
+#include <CGAL/Intrinsic_parameterization/energies/Conformal_energy.h>
+#include <CGAL/Intrinsic_parameterization/energies/Harmonic_energy.h>
+#include <CGAL/Intrinsic_parameterization/energies/Symmetric_Dirichlet_energy.h>
+#include <CGAL/Intrinsic_parameterization/optimizers/optimize_positions.h>
+#include <CGAL/Intrinsic_parameterization/optimizers/uv_map.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/ARAP_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Discrete_conformal_map_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Error_code.h>
+#include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+
+#include <boost/program_options.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace IP = CGAL::Intrinsic_parameterization;
+namespace SMP = CGAL::Surface_mesh_parameterization;
+namespace PMP = CGAL::Polygon_mesh_processing;
+namespace po = boost::program_options;
+typedef CGAL::Epick K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+typedef boost::graph_traits<Mesh>::halfedge_descriptor halfedge_descriptor;
+typedef Mesh::Property_map<vertex_descriptor, K::Point_2> UV_pmap;
+typedef IP::Intrinsic_triangulation<> Tr;
+typedef std::chrono::steady_clock Clock;
+
+namespace {
+
+const double NaN = std::numeric_limits<double>::quiet_NaN();
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// CPU seconds of the process (all threads): robust against the load of a shared machine.
+double cpu_now() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// q-quantile by linear interpolation between order statistics (NaNs dropped).
+double quantile(std::vector<double> v, double q) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return NaN;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(std::floor(pos));
+  if (i + 1 >= v.size()) return v.back();
+  return v[i] + (pos - static_cast<double>(i)) * (v[i + 1] - v[i]);
+}
+double median(const std::vector<double>& v) {
+  return quantile(v, 0.5);
+}
+
+// Face count from an OFF header (0 if unreadable), to sort and filter cheaply.
+std::size_t off_face_count(const std::string& path) {
+  std::ifstream in(path);
+  std::string tok;
+  std::vector<std::size_t> n;
+  while (n.size() < 2 && in >> tok) {
+    if (tok[0] == '#') {
+      std::getline(in, tok);
+      continue;
+    }
+    if (tok == "OFF") continue;
+    try {
+      n.push_back(static_cast<std::size_t>(std::stoul(tok)));
+    } catch (...) {
+      return 0;
+    }
+  }
+  return n.size() == 2 ? n[1] : 0;
+}
+
+struct Mesh_file {
+  std::string path, name;
+  std::size_t faces;
+};
+
+std::vector<Mesh_file> list_meshes(const std::string& where, std::size_t max_faces,
+                                   const std::vector<std::string>& filters) {
+  std::vector<Mesh_file> files;
+  auto consider = [&](const std::filesystem::path& p) {
+    Mesh_file f{p.string(), p.stem().string(), off_face_count(p.string())};
+    if (max_faces > 0 && f.faces > max_faces) return;
+    if (!filters.empty() && std::none_of(filters.begin(), filters.end(), [&](const std::string& s) {
+          return f.name.find(s) != std::string::npos;
+        }))
+      return;
+    files.push_back(f);
+  };
+  if (std::filesystem::is_directory(where)) {
+    for (const auto& e : std::filesystem::directory_iterator(where))
+      if (e.path().extension() == ".off") consider(e.path());
+  } else if (std::filesystem::exists(where)) {
+    consider(where);
+  }
+  std::sort(files.begin(), files.end(), [](const Mesh_file& a, const Mesh_file& b) {
+    return a.faces != b.faces ? a.faces < b.faces : a.name < b.name;
+  });
+  return files;
+}
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+// One method on one mesh.
+struct Run {
+  bool attempted = false;
+  bool ok = false;
+  std::string error;
+  std::vector<double> seconds; // wall clock, one per run
+  std::vector<double> cpu;     // process CPU seconds, one per run
+  double energy = NaN;         // OUR evaluation, reporting convention
+  double raw = NaN;
+  std::size_t inverted = 0; // inverted + degenerate UV triangles (exact)
+  int iterations = 0;
+  bool converged = true;
+  double time() const { return median(seconds); }
+  double cpu_time() const { return median(cpu); }
+};
+
+template <class Energy>
+void evaluate(const Energy& energy, const Tr& tr, const IP::UV_map& uv, Run& r) {
+  if (uv.size() != tr.number_of_vertices() || !IP::internal::all_finite(uv)) {
+    r.ok = false;
+    r.error = "non-finite or missing UVs";
+    return;
+  }
+  const IP::Energy_value e = IP::evaluate_energy(energy, tr, uv);
+  r.energy = e.reported;
+  r.raw = e.raw;
+  r.inverted = IP::count_inverted_triangles(tr, uv).not_positive();
+}
+
+// Ours: build the intrinsic triangulation of the mesh and optimize the
+// positions from scratch (the build is timed too: CGAL's time includes its
+// own set-up). The result is evaluated on `tr_eval` (the same input triangulation).
+template <class Energy>
+void run_ours(const Energy& energy, const Mesh& mesh, const Tr& tr_eval, Run& r) {
+  r.attempted = true;
+  IP::UV_map uv;
+  IP::Optimizer_result res;
+  const auto t0 = Clock::now();
+  const double c0 = cpu_now();
+  try {
+    const Tr tr(mesh);
+    res = IP::optimize_positions(energy, tr, uv);
+  } catch (const std::exception& e) {
+    r.ok = false;
+    r.error = std::string("exception: ") + e.what();
+    return;
+  }
+  r.seconds.push_back(seconds_since(t0));
+  r.cpu.push_back(cpu_now() - c0);
+  if (!res.ok()) {
+    r.ok = false;
+    r.error = std::string(IP::optimizer_status_message(res.status)) + ": " + res.message;
+    return;
+  }
+  r.ok = true;
+  r.iterations = res.iterations;
+  r.converged = res.converged;
+  evaluate(energy, tr_eval, uv, r);
+}
+
+// CGAL: parameterize() from the longest border (found inside the timing),
+// then copy the uv property map into a UV_map by vertex index and evaluate.
+template <class Parameterizer, class Energy>
+void run_cgal(const Energy& energy, Mesh& mesh, UV_pmap uvpm, const Tr& tr_eval, Run& r) {
+  r.attempted = true;
+  for (vertex_descriptor v : vertices(mesh))
+    put(uvpm, v, K::Point_2(NaN, NaN));
+  SMP::Error_code err = SMP::ERROR_WRONG_PARAMETER;
+  const auto t0 = Clock::now();
+  const double c0 = cpu_now();
+  try {
+    const halfedge_descriptor bhd = PMP::longest_border(mesh).first;
+    Parameterizer parameterizer;
+    err = SMP::parameterize(mesh, parameterizer, bhd, uvpm);
+  } catch (const std::exception& e) {
+    r.ok = false;
+    r.error = std::string("exception: ") + e.what();
+    return;
+  }
+  r.seconds.push_back(seconds_since(t0));
+  r.cpu.push_back(cpu_now() - c0);
+  if (err != SMP::OK) {
+    r.ok = false;
+    r.error =
+        "error " + std::to_string(static_cast<int>(err)) + " (" + SMP::get_error_message(err) + ")";
+    return;
+  }
+  r.ok = true;
+  r.iterations = 1;
+  IP::UV_map uv;
+  uv.reserve(num_vertices(mesh));
+  for (vertex_descriptor v : vertices(mesh)) {
+    const K::Point_2 p = get(uvpm, v);
+    uv.emplace_back(p.x(), p.y());
+  }
+  evaluate(energy, tr_eval, uv, r);
+}
+
+enum Method { H_OURS, H_DCM, C_OURS, C_LSCM, A_OURS, A_CGAL, SD_OURS, N_METHODS };
+const char* const method_name[N_METHODS] = {
+    "harmonic", "cgal_dcm", "conformal", "cgal_lscm", "arap", "cgal_arap", "symmetric_dirichlet"};
+
+struct Mesh_result {
+  Mesh_file file;
+  std::size_t faces = 0;
+  double area = 0;
+  std::string load_error;
+  Run run[N_METHODS];
+};
+
+std::string fmt(double x, int prec = 6) {
+  if (!std::isfinite(x)) return std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf");
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", prec, x);
+  return buf;
+}
+std::string fmt_ms(double s) {
+  if (!std::isfinite(s)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, s < 0.1 ? "%.2f" : (s < 10 ? "%.1f" : "%.0f"), s * 1e3);
+  return buf;
+}
+
+// Prints a pair table (ours vs CGAL) and its summary lines.
+void print_pair(std::ostream& os, const std::vector<Mesh_result>& results, Method ours, Method cgal,
+                const char* title, double energy_tol) {
+  char line[512];
+  os << "\n== " << title << " ==\n";
+  std::snprintf(line, sizeof line, "%-38s %7s %14s %14s %9s %7s %7s %10s %10s %7s\n", "mesh",
+                "faces", "E ours", "E cgal", "E o/c", "inv o", "inv c", "ms ours", "ms cgal",
+                "t o/c");
+  os << line;
+  std::vector<double> time_ratio, cpu_ratio, energy_ratio;
+  std::size_t compared = 0, ours_le = 0, cgal_inverted_meshes = 0, ours_inverted_meshes = 0,
+              cgal_failed = 0, ours_failed = 0;
+  for (const Mesh_result& m : results) {
+    if (!m.load_error.empty()) continue;
+    const Run &a = m.run[ours], &b = m.run[cgal];
+    if (!a.attempted && !b.attempted) continue;
+    std::snprintf(line, sizeof line, "%-38s %7zu ", m.file.name.c_str(), m.faces);
+    os << line;
+    if (!a.ok) ++ours_failed;
+    if (!b.ok) ++cgal_failed;
+    const double er = (a.ok && b.ok) ? a.energy / b.energy : NaN;
+    const double tr = (a.ok && b.ok) ? a.time() / b.time() : NaN;
+    std::snprintf(line, sizeof line, "%14s %14s %9s %7s %7s %10s %10s %7s",
+                  a.ok ? fmt(a.energy, 8).c_str() : "FAIL",
+                  b.ok ? fmt(b.energy, 8).c_str() : "FAIL", fmt(er, 6).c_str(),
+                  a.ok ? std::to_string(a.inverted).c_str() : "-",
+                  b.ok ? std::to_string(b.inverted).c_str() : "-", fmt_ms(a.time()).c_str(),
+                  fmt_ms(b.time()).c_str(), fmt(tr, 3).c_str());
+    os << line;
+    if (ours == A_OURS && a.ok)
+      os << "  (" << a.iterations << " it" << (a.converged ? "" : ", cap") << ")";
+    if (!a.ok) os << "  ours: " << a.error;
+    if (!b.ok) os << "  cgal: " << b.error;
+    os << "\n";
+    if (a.ok && b.ok) {
+      time_ratio.push_back(tr);
+      cpu_ratio.push_back(a.cpu_time() / b.cpu_time());
+      if (a.inverted > 0) ++ours_inverted_meshes;
+      if (b.inverted > 0) {
+        ++cgal_inverted_meshes;
+      } else if (std::isfinite(er)) {
+        ++compared;
+        energy_ratio.push_back(er);
+        if (a.energy <= b.energy + energy_tol * std::abs(b.energy)) ++ours_le;
+      }
+    }
+  }
+  os << "summary " << title << ": time ours/cgal median " << fmt(median(time_ratio), 3)
+     << ", 95th pct " << fmt(quantile(time_ratio, 0.95), 3) << ", min "
+     << fmt(quantile(time_ratio, 0), 3) << ", max " << fmt(quantile(time_ratio, 1), 3) << " over "
+     << time_ratio.size() << " meshes (wall clock); CPU time ratio median "
+     << fmt(median(cpu_ratio), 3) << ", 95th pct " << fmt(quantile(cpu_ratio, 0.95), 3) << "\n";
+  os << "summary " << title << ": energy ours <= cgal (rel. tol " << energy_tol << ") on "
+     << ours_le << "/" << compared << " meshes where cgal has no inverted triangle"
+     << "; energy ratio ours/cgal median " << fmt(median(energy_ratio), 6) << ", max "
+     << fmt(quantile(energy_ratio, 1), 6) << "\n";
+  os << "summary " << title << ": meshes with inverted triangles: ours " << ours_inverted_meshes
+     << ", cgal " << cgal_inverted_meshes << "; failures: ours " << ours_failed << ", cgal "
+     << cgal_failed << "\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  std::string dir;
+  std::size_t max_faces = 0;
+  int runs = 3;
+  std::string energies_arg, csv_path, filter_arg;
+  double energy_tol = 1e-9, min_seconds = 0.2;
+  po::options_description desc(
+      "bench_optimizers [DIR|FILE] [options]\n"
+      "Times our position optimizers against CGAL 5.5 (DCM, LSCM, ARAP) on the input\n"
+      "triangulation of each mesh and evaluates every result with our energies.\nOptions");
+  desc.add_options()("help,h", "this help")(
+      "dir", po::value<std::string>(&dir),
+      "directory of .off meshes, or one mesh file (default: the shared corpus)")(
+      "max-faces", po::value<std::size_t>(&max_faces)->default_value(0),
+      "skip meshes with more faces (0: no limit)")("runs", po::value<int>(&runs)->default_value(3),
+                                                   "timed runs per method (median reported)")(
+      "min-seconds", po::value<double>(&min_seconds)->default_value(0.2),
+      "repeat each method (up to 50 runs) until it has run this long in total")(
+      "energies",
+      po::value<std::string>(&energies_arg)->default_value("harmonic,conformal,arap,sd"),
+      "comma-separated subset of harmonic,conformal,arap,sd")(
+      "filter", po::value<std::string>(&filter_arg),
+      "comma-separated substrings: only meshes whose name contains one")(
+      "energy-tol", po::value<double>(&energy_tol)->default_value(1e-9),
+      "relative tolerance of the 'ours <= cgal' energy count")(
+      "csv", po::value<std::string>(&csv_path), "write one row per mesh and method to this file");
+  po::positional_options_description pos;
+  pos.add("dir", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(argc, argv).options(desc).positional(pos).run(), vm);
+    po::notify(vm);
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n" << desc << "\n";
+    return 2;
+  }
+  if (vm.count("help")) {
+    std::cout << desc << "\n";
+    return 0;
+  }
+  if (dir.empty()) dir = IP_SHARED_MESHES;
+  runs = std::max(1, runs);
+  std::set<std::string> energies;
+  for (std::string e : split_list(energies_arg)) {
+    if (e == "symmetric_dirichlet") e = "sd";
+    if (e != "harmonic" && e != "conformal" && e != "arap" && e != "sd") {
+      std::cerr << "unknown energy '" << e << "' (harmonic, conformal, arap, sd)\n";
+      return 2;
+    }
+    energies.insert(e);
+  }
+  const std::vector<Mesh_file> files = list_meshes(dir, max_faces, split_list(filter_arg));
+  if (files.empty()) {
+    std::cerr << "no .off mesh in '" << dir << "'" << (max_faces ? " within --max-faces" : "")
+              << "\n";
+    return 1;
+  }
+  std::ofstream csv;
+  if (!csv_path.empty()) {
+    csv.open(csv_path);
+    if (!csv) {
+      std::cerr << "cannot write '" << csv_path << "'\n";
+      return 1;
+    }
+    csv << "mesh,faces,area,method,ok,energy,raw_energy,inverted,seconds_median,seconds_min,"
+           "cpu_seconds_median,"
+           "iterations,converged,error\n";
+    csv.precision(17);
+  }
+  std::cout << "bench_optimizers: " << files.size() << " meshes from " << dir << ", " << runs
+            << " runs, energies " << energies_arg << "\n";
+
+  std::vector<Mesh_result> results;
+  for (const Mesh_file& f : files) {
+    Mesh_result mr;
+    mr.file = f;
+    Mesh mesh;
+    const IP::Validation_result v = IP::read_disk_mesh(f.path, mesh);
+    if (!v.ok()) {
+      mr.load_error = v.message;
+      std::cerr << "skip " << f.name << ": " << v.message << "\n";
+      std::cout << "skip " << f.name << ": " << v.message << "\n";
+      results.push_back(mr);
+      continue;
+    }
+    const Tr tr_eval(mesh);
+    if (!tr_eval.is_valid()) {
+      mr.load_error = tr_eval.error();
+      std::cout << "skip " << f.name << ": " << tr_eval.error() << "\n";
+      results.push_back(mr);
+      continue;
+    }
+    mr.faces = num_faces(mesh);
+    mr.area = tr_eval.total_area();
+    UV_pmap uvpm = mesh.add_property_map<vertex_descriptor, K::Point_2>("v:bench_uv").first;
+
+    typedef SMP::Circular_border_arc_length_parameterizer_3<Mesh> Circle;
+    typedef SMP::Discrete_conformal_map_parameterizer_3<Mesh, Circle> DCM;
+    typedef SMP::LSCM_parameterizer_3<Mesh> LSCM;
+    typedef SMP::ARAP_parameterizer_3<Mesh> CARAP;
+    // Each method runs at least `runs` times, and more (up to 50) while it has
+    // run less than min_seconds in total; a method that failed is not retried.
+    for (int r = 0; r < 50; ++r) {
+      bool any = false;
+      auto want = [&](Method m) {
+        const Run& x = mr.run[m];
+        const bool w =
+            r == 0 || (x.ok && (r < runs || std::accumulate(x.seconds.begin(), x.seconds.end(),
+                                                            0.0) < min_seconds));
+        any = any || w;
+        return w;
+      };
+      if (energies.count("harmonic")) {
+        if (want(H_OURS)) run_ours(IP::Harmonic_energy(), mesh, tr_eval, mr.run[H_OURS]);
+        if (want(H_DCM)) run_cgal<DCM>(IP::Harmonic_energy(), mesh, uvpm, tr_eval, mr.run[H_DCM]);
+      }
+      if (energies.count("conformal")) {
+        if (want(C_OURS)) run_ours(IP::Conformal_energy(), mesh, tr_eval, mr.run[C_OURS]);
+        if (want(C_LSCM))
+          run_cgal<LSCM>(IP::Conformal_energy(), mesh, uvpm, tr_eval, mr.run[C_LSCM]);
+      }
+      if (energies.count("arap")) {
+        if (want(A_OURS)) run_ours(IP::ARAP_energy(), mesh, tr_eval, mr.run[A_OURS]);
+        if (want(A_CGAL)) run_cgal<CARAP>(IP::ARAP_energy(), mesh, uvpm, tr_eval, mr.run[A_CGAL]);
+      }
+      if (energies.count("sd") && want(SD_OURS))
+        run_ours(IP::Symmetric_Dirichlet_energy(), mesh, tr_eval, mr.run[SD_OURS]);
+      if (!any) break;
+    }
+    // progress line
+    std::cout << "done " << f.name << " (" << mr.faces << " faces):";
+    for (int m = 0; m < N_METHODS; ++m) {
+      const Run& r = mr.run[m];
+      if (!r.attempted) continue;
+      std::cout << " " << method_name[m] << " "
+                << (r.ok ? fmt(r.energy, 6) + "/" + fmt_ms(r.time()) + "ms" : "FAIL");
+    }
+    std::cout << std::endl;
+    if (csv) {
+      for (int m = 0; m < N_METHODS; ++m) {
+        const Run& r = mr.run[m];
+        if (!r.attempted) continue;
+        csv << f.name << "," << mr.faces << "," << mr.area << "," << method_name[m] << ","
+            << (r.ok ? 1 : 0) << "," << r.energy << "," << r.raw << "," << r.inverted << ","
+            << r.time() << "," << quantile(r.seconds, 0) << "," << r.cpu_time() << ","
+            << r.iterations << "," << (r.converged ? 1 : 0) << ",\"" << r.error << "\"\n";
+      }
+      csv.flush();
+    }
+    results.push_back(std::move(mr));
+  }
+
+  std::ostream& os = std::cout;
+  os << "\nEnergies are OUR evaluation on the input triangulation (conformal: raw / UV area);"
+        "\n'inv' counts inverted + degenerate UV triangles (exact); times are medians of "
+     << runs << " runs; ours includes building the intrinsic triangulation.\n";
+  if (energies.count("harmonic"))
+    print_pair(os, results, H_OURS, H_DCM, "harmonic vs CGAL DCM", energy_tol);
+  if (energies.count("conformal"))
+    print_pair(os, results, C_OURS, C_LSCM, "conformal vs CGAL LSCM", energy_tol);
+  if (energies.count("arap"))
+    print_pair(os, results, A_OURS, A_CGAL, "ARAP vs CGAL ARAP", energy_tol);
+
+  if (energies.count("sd")) {
+    char line[512];
+    os << "\n== symmetric Dirichlet (projected Newton from Tutte) ==\n";
+    std::snprintf(line, sizeof line, "%-38s %7s %14s %9s %10s %10s %6s %7s\n", "mesh", "faces", "E",
+                  "E/area", "ms", "cpu ms", "iter", "inv");
+    os << line;
+    std::size_t inverted_total = 0, inverted_meshes = 0, failed = 0, unconverged = 0, n = 0;
+    double face_time = NaN, face_cpu = NaN;
+    std::vector<double> per_area;
+    for (const Mesh_result& m : results) {
+      const Run& r = m.run[SD_OURS];
+      if (!m.load_error.empty() || !r.attempted) continue;
+      ++n;
+      std::snprintf(line, sizeof line, "%-38s %7zu ", m.file.name.c_str(), m.faces);
+      os << line;
+      if (!r.ok) {
+        ++failed;
+        os << "FAIL " << r.error << "\n";
+        continue;
+      }
+      std::snprintf(line, sizeof line, "%14s %9s %10s %10s %6d %7zu%s\n", fmt(r.energy, 8).c_str(),
+                    fmt(r.energy / m.area, 6).c_str(), fmt_ms(r.time()).c_str(),
+                    fmt_ms(r.cpu_time()).c_str(), r.iterations, r.inverted,
+                    r.converged ? "" : "  (not converged)");
+      os << line;
+      inverted_total += r.inverted;
+      if (r.inverted) ++inverted_meshes;
+      if (!r.converged) ++unconverged;
+      per_area.push_back(r.energy / m.area);
+      if (m.file.name == "libigl_face") {
+        face_time = r.time();
+        face_cpu = r.cpu_time();
+      }
+    }
+    os << "summary symmetric Dirichlet: inverted triangles over all meshes " << inverted_total
+       << " (on " << inverted_meshes << " meshes); failures " << failed << "; not converged "
+       << unconverged << " of " << n << "; E/area median " << fmt(median(per_area), 5) << "\n";
+    os << "summary symmetric Dirichlet: libigl_face time "
+       << (std::isfinite(face_time) ? fmt(face_time, 4) + " s wall, " + fmt(face_cpu, 4) + " s CPU"
+                                    : std::string("(not run)"))
+       << " (target <= 5 s)\n";
+  }
+  std::size_t skipped = 0;
+  for (const Mesh_result& m : results)
+    if (!m.load_error.empty()) ++skipped;
+  os << "summary: " << results.size() - skipped << " meshes benchmarked, " << skipped
+     << " skipped (load/validation failure)\n";
+  return 0;
+}
