@@ -235,13 +235,31 @@ BOOST_AUTO_TEST_CASE(gradient_vanishes_and_perturbations_do_not_help) {
       BOOST_TEST(gh < 1e-8);
       BOOST_TEST(min_perturbed_increase(IP::Harmonic_energy(), tr, uv, Free::Interior, 1e-4, 5,
                                         1) >= -1e-14 * r.energy);
-      // conformal: all but the two pins
+      // conformal: the free-boundary minimizer of E_C / A_uv. Interior
+      // vertices do not change A_uv, so E_C is stationary there; and no
+      // perturbation of any vertex lowers the reported ratio.
       r = IP::conformal_map(tr, uv);
       BOOST_REQUIRE(r.ok());
-      const double gc = relative_gradient(IP::Conformal_energy(), tr, uv, Free::All_but_two);
-      BOOST_TEST(gc < 1e-6);
-      BOOST_TEST(min_perturbed_increase(IP::Conformal_energy(), tr, uv, Free::All_but_two, 1e-4, 5,
+      const double gc = relative_gradient(IP::Conformal_energy(), tr, uv, Free::Interior);
+      // (zero-area triangles carry no energy but keep a weak spring, see
+      // Conformal_optimizer.h: their vertices are not stationary for E_C alone)
+      if (!has_zero_area_face(m)) BOOST_TEST(gc < 1e-6, name << ": conformal interior gradient " << gc);
+      BOOST_TEST(min_perturbed_increase(IP::Conformal_energy(), tr, uv, Free::Interior, 1e-4, 5,
                                         2) >= -1e-12 * r.energy);
+      {
+        const double q0 = IP::evaluate_energy(IP::Conformal_energy(), tr, uv).reported;
+        Eigen::AlignedBox2d box;
+        for (const Vector2d& p : uv) box.extend(p);
+        std::mt19937 rng(3);
+        std::normal_distribution<double> N(0.0, 1e-5 * box.diagonal().norm());
+        double worst = std::numeric_limits<double>::infinity();
+        for (int t = 0; t < 5; ++t) {
+          IP::UV_map pu = uv;
+          for (Vector2d& p : pu) p += Vector2d(N(rng), N(rng));
+          worst = std::min(worst, IP::evaluate_energy(IP::Conformal_energy(), tr, pu).reported - q0);
+        }
+        BOOST_TEST(worst >= -1e-9 * q0 - 1e-15, name << ": perturbation lowered E_C/A by " << -worst);
+      }
       // symmetric Dirichlet: free boundary, all vertices. Zero-area triangles
       // carry no energy but are kept positively oriented: there the result
       // is a constrained minimum, with a gradient at their vertices.
@@ -350,6 +368,53 @@ BOOST_AUTO_TEST_CASE(not_worse_than_cgal_lscm_and_arap) {
   }
   BOOST_TEST(compared_lscm >= 4);
   BOOST_TEST(compared_arap >= 3);
+}
+
+// The same conformal comparison on every corpus mesh where CGAL's LSCM result
+// has no inverted triangle. Both energies are evaluated with our reported
+// convention; an absolute 1e-12 absorbs round-off on flat meshes (both ~0).
+BOOST_AUTO_TEST_CASE(corpus_conformal_not_worse_than_cgal_lscm, *boost::unit_test::disabled()) {
+  const fs::path dir(IP_SHARED_MESHES);
+  if (!fs::is_directory(dir)) {
+    BOOST_TEST_MESSAGE("skipped: " << dir << " not found");
+    return;
+  }
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".off") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  int compared = 0, passed = 0;
+  for (const fs::path& p : files) {
+    BOOST_TEST_CONTEXT(p.filename().string()) {
+      Mesh m;
+      if (!CGAL::IO::read_polygon_mesh(p.string(), m) || m.is_empty()) continue;
+      const Tr tr(m);
+      if (!tr.is_valid()) continue;
+      IP::UV_map uv;
+      const IP::Optimizer_result r = IP::conformal_map(tr, uv);
+      BOOST_TEST(r.ok());
+      if (!r.ok()) continue;
+      auto uvpm = m.add_property_map<Mesh::Vertex_index, K::Point_2>("v:uv").first;
+      const SMP::Error_code err = SMP::parameterize(m, SMP::LSCM_parameterizer_3<Mesh>(),
+                                                    border_halfedge_from_smallest_vertex(m), uvpm);
+      const IP::UV_map cgal = to_uv_map(m, uvpm);
+      if (err != SMP::OK || !all_finite(cgal) ||
+          IP::count_inverted_triangles(tr, cgal).not_positive() != 0)
+        continue;
+      const double ec = IP::evaluate_energy(IP::Conformal_energy(), tr, cgal).reported;
+      const bool ok = r.reported_energy <= ec * (1 + 1e-9) + 1e-12;
+      BOOST_TEST(ok);
+      ++compared;
+      passed += ok ? 1 : 0;
+      BOOST_TEST_MESSAGE(p.filename().string()
+                         << ": conformal (reported) ours " << r.reported_energy << " ("
+                         << r.iterations << " solves), CGAL LSCM " << ec << ", ratio "
+                         << r.reported_energy / ec);
+    }
+  }
+  BOOST_TEST(compared > 0);
+  BOOST_TEST_MESSAGE("corpus: " << passed << "/" << compared
+                                << " meshes no worse than CGAL's LSCM (of " << files.size() << ")");
 }
 
 // ---------------------------------------------------------------------------

@@ -29,6 +29,8 @@
 #include <deque>
 #include <limits>
 #include <random>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -45,10 +47,13 @@ enum class Flip_order {
 struct Flip_pass_options {
   Flip_order order = Flip_order::Queue;
   unsigned int seed = 0; ///< for `Flip_order::Random`: same seed, same result, bit for bit
-  /// A flip is accepted when ΔE < −tau · |E_diamond| (E_diamond: energy of the two
-  /// old triangles). The default 1e-12 is ~5000 ulps: far above the rounding
-  /// noise of a diamond's energy, far below any decrease worth having, and it
-  /// prevents cycling between two triangulations of equal energy.
+  /// A flip is accepted when ΔE < −tau · M, M the magnitude of the four
+  /// triangles' energies (|E| of the two old and two new triangles, or, for an
+  /// energy with a `density_magnitude()` member such as the conformal one,
+  /// the size of the terms that cancel in it). The default 1e-12 is ~5000
+  /// ulps: far above the rounding noise of the diamond's energy, far below any
+  /// decrease worth having; it prevents cycling between triangulations of
+  /// equal energy (e.g. the two diagonals of a cocircular quad of a flat mesh).
   double tau = 1e-12;
   /// Hard cap on flips in one pass (0: 20 × number of edges); hitting it is reported.
   std::size_t max_flips = 0;
@@ -91,14 +96,41 @@ struct Flip_pass_statistics {
 
 namespace internal {
 
-// Energy of the triangle of halfedge h (corners source(h), target(h), the third).
+// The magnitude of a triangle's energy terms: area · Energy::density_magnitude(J)
+// when the energy has that optional member (terms that cancel, as in the
+// conformal density), else |energy|. Acceptance thresholds are relative to it.
+template <class Energy, class = void>
+struct Has_density_magnitude : std::false_type {};
+template <class Energy>
+struct Has_density_magnitude<Energy, decltype(void(std::declval<const Energy&>().density_magnitude(
+                                         std::declval<const Eigen::Matrix2d&>())))>
+    : std::true_type {};
+
+template <class Energy>
+double triangle_energy_magnitude(const Energy& energy, const Rest_triangle& t, double value,
+                                 const Eigen::Vector2d& ui, const Eigen::Vector2d& uj,
+                                 const Eigen::Vector2d& uk) {
+  if constexpr (Has_density_magnitude<Energy>::value) {
+    if (t.is_degenerate()) return 0.0;
+    return t.area * energy.density_magnitude(triangle_jacobian(t, ui, uj, uk));
+  } else {
+    (void)energy, (void)t, (void)ui, (void)uj, (void)uk;
+    return std::abs(value);
+  }
+}
+
+// Energy (and magnitude) of the triangle of halfedge h (corners source(h), target(h), the third).
 template <class Energy, class Tr>
 double face_energy(const Energy& energy, const Tr& tr, typename Tr::halfedge_descriptor h,
-                   const std::vector<Eigen::Vector2d>& uv) {
+                   const std::vector<Eigen::Vector2d>& uv, double* magnitude) {
   const auto& m = tr.mesh();
   const std::array<double, 3> L = tr.face_lengths(h);
-  return triangle_energy(energy, Rest_triangle(L[0], L[1], L[2]), uv[m.source(h).idx()],
-                         uv[m.target(h).idx()], uv[m.target(m.next(h)).idx()]);
+  const Rest_triangle t(L[0], L[1], L[2]);
+  const Eigen::Vector2d &a = uv[m.source(h).idx()], &b = uv[m.target(h).idx()],
+                        &c = uv[m.target(m.next(h)).idx()];
+  const double e = triangle_energy(energy, t, a, b, c);
+  *magnitude = triangle_energy_magnitude(energy, t, e, a, b, c);
+  return e;
 }
 
 // The evaluation of one candidate flip.
@@ -106,14 +138,18 @@ struct Flip_candidate {
   Flip_status status = Flip_status::OK;
   bool uv_convex = false;
   double new_length = 0;
-  double delta = 0;    // E(new) - E(old)
+  double delta = 0;     // E(new) - E(old)
   double old_energy = 0;
+  double magnitude = 0; // magnitude of the terms of E(old) and E(new) (rounding scale)
+  // accepted when the decrease beats tau times the magnitude
+  bool decreases(double tau) const { return delta < -tau * magnitude; }
 };
 
 template <class Energy, class Tr>
 Flip_candidate evaluate_flip(const Energy& energy, const Tr& tr, const typename Tr::Diamond& d,
                              const std::vector<Eigen::Vector2d>& uv,
-                             const std::vector<double>& face_energy_cache) {
+                             const std::vector<double>& face_energy_cache,
+                             const std::vector<double>& face_magnitude_cache) {
   typedef CGAL::Epick::Point_2 P2;
   Flip_candidate c;
   c.status = tr.check_flip(d);
@@ -126,12 +162,15 @@ Flip_candidate evaluate_flip(const Energy& energy, const Tr& tr, const typename 
   const auto& m = tr.mesh();
   c.new_length = Tr::flipped_length(d);
   // new triangles (k, l, j) and (l, k, i)
-  const double e_new =
-      triangle_energy(energy, Rest_triangle(c.new_length, d.l_lj, d.l_jk), uk, ul, uj) +
-      triangle_energy(energy, Rest_triangle(c.new_length, d.l_ki, d.l_il), ul, uk, ui);
-  c.old_energy = face_energy_cache[m.face(d.h).idx()] +
-                 face_energy_cache[m.face(m.opposite(d.h)).idx()];
-  c.delta = e_new - c.old_energy;
+  const Rest_triangle t1(c.new_length, d.l_lj, d.l_jk), t2(c.new_length, d.l_ki, d.l_il);
+  const double e1 = triangle_energy(energy, t1, uk, ul, uj);
+  const double e2 = triangle_energy(energy, t2, ul, uk, ui);
+  const std::size_t f = m.face(d.h).idx(), g = m.face(m.opposite(d.h)).idx();
+  c.old_energy = face_energy_cache[f] + face_energy_cache[g];
+  c.magnitude = face_magnitude_cache[f] + face_magnitude_cache[g] +
+                triangle_energy_magnitude(energy, t1, e1, uk, ul, uj) +
+                triangle_energy_magnitude(energy, t2, e2, ul, uk, ui);
+  c.delta = (e1 + e2) - c.old_energy;
   if (!std::isfinite(c.delta)) c.delta = std::numeric_limits<double>::infinity();
   return c;
 }
@@ -155,8 +194,9 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
   Flip_pass_statistics st;
   const std::size_t max_flips = options.max_flips ? options.max_flips : 20 * m.number_of_edges();
 
-  std::vector<double> fe(m.number_of_faces());
-  for (auto f : m.faces()) fe[f.idx()] = internal::face_energy(energy, tr, m.halfedge(f), uv);
+  std::vector<double> fe(m.number_of_faces()), fm(m.number_of_faces());
+  for (auto f : m.faces())
+    fe[f.idx()] = internal::face_energy(energy, tr, m.halfedge(f), uv, &fm[f.idx()]);
 
   // Evaluates e and flips it when accepted (the face energy cache follows).
   auto try_flip = [&](edge_descriptor e) -> bool {
@@ -167,7 +207,7 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
       ++st.skipped_delaunay;
       return false;
     }
-    const internal::Flip_candidate c = internal::evaluate_flip(energy, tr, d, uv, fe);
+    const internal::Flip_candidate c = internal::evaluate_flip(energy, tr, d, uv, fe, fm);
     switch (c.status) {
     case Flip_status::OK:
       break;
@@ -190,7 +230,7 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
       ++st.rejected_uv_not_convex;
       return false;
     }
-    if (!(c.delta < -options.tau * std::abs(c.old_energy))) {
+    if (!c.decreases(options.tau)) {
       ++st.rejected_no_decrease;
       return false;
     }
@@ -202,8 +242,9 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
       st.records.push_back({e.idx(), c.delta,
                             is_locally_delaunay(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj)});
     const halfedge_descriptor h = tr.flip(d, c.new_length);
-    fe[m.face(h).idx()] = internal::face_energy(energy, tr, h, uv);
-    fe[m.face(m.opposite(h)).idx()] = internal::face_energy(energy, tr, m.opposite(h), uv);
+    const std::size_t f = m.face(h).idx(), g = m.face(m.opposite(h)).idx();
+    fe[f] = internal::face_energy(energy, tr, h, uv, &fm[f]);
+    fe[g] = internal::face_energy(energy, tr, m.opposite(h), uv, &fm[g]);
     ++st.flips;
     st.energy_change += c.delta;
     return true;
@@ -232,9 +273,9 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
       if (options.delaunay_prefilter &&
           is_locally_delaunay(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj))
         return -1.0;
-      const internal::Flip_candidate c = internal::evaluate_flip(energy, tr, d, uv, fe);
+      const internal::Flip_candidate c = internal::evaluate_flip(energy, tr, d, uv, fe, fm);
       if (c.status != Flip_status::OK || !c.uv_convex) return -1.0;
-      return -c.delta - options.tau * std::abs(c.old_energy); // > 0: worth flipping
+      return -c.delta - options.tau * c.magnitude; // > 0: worth flipping
     };
     auto update = [&](edge_descriptor e) {
       if (m.is_border(e)) return;

@@ -13,6 +13,8 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
+
 namespace CGAL {
 namespace Intrinsic_parameterization {
 
@@ -34,6 +36,13 @@ class Conformal_energy {
   /// 1/2 ||J||_F^2 - det J.
   double density(const Eigen::Matrix2d& J) const {
     return 0.5 * J.squaredNorm() - (J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0));
+  }
+  /// Magnitude of the terms that cancel in `density()` (optional member of
+  /// `DistortionEnergy`): the density is computed to about machine epsilon
+  /// times this, so near a conformal map (density ~ 0) the flip pass compares
+  /// energy changes against it rather than against the cancelled value.
+  double density_magnitude(const Eigen::Matrix2d& J) const {
+    return 0.5 * J.squaredNorm() + std::abs(J(0, 0) * J(1, 1) - J(0, 1) * J(1, 0));
   }
   /// J - cof(J), with cof(J) = d det / dJ = [[J11, -J10], [-J01, J00]].
   Eigen::Matrix2d density_gradient(const Eigen::Matrix2d& J) const {

@@ -1,14 +1,24 @@
 // Copyright (c) 2026 Intrinsic_parameterization contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
-// The free-boundary conformal map of an intrinsic triangulation: the minimizer
-// of the paper's area-weighted LSCM energy sum area·(1/2|J|² - det J)
+// The free-boundary conformal map of an intrinsic triangulation. The energy
+// is the paper's area-weighted LSCM energy E_C = sum area·(1/2|J|² - det J)
 // (Eq. 4; CGAL's LSCM_parameterizer_3 weights by area² and minimizes another
-// quadratic) with two boundary vertices pinned far apart, by one sparse SPD
-// solve. sum area·det J is the UV area, a boundary term, so the energy only
-// couples the interior through the harmonic part and the boundary stays free.
-// The minimizer is unique up to the similarity fixed by the pins; it is scaled
-// to the surface area, and reported divided by its UV area.
+// quadratic), reported as E_C / A, A the UV area. sum area·det J = A is a
+// boundary term, so E_C with two pinned vertices is an SPD quadratic; but its
+// minimizer depends on the pins, and the reported ratio is not minimized by
+// it. By default the map is therefore the free-boundary minimizer of E_C / A
+// (in the spirit of the spectral conformal parameterization of Mullen, Tong,
+// Alliez and Desbrun 2008, with the UV area as the normalization): an
+// eigenvector of the smallest positive eigenvalue of the pencil
+// L_C u = lambda A u (L_C, A the Hessians of E_C and of the UV area; A is
+// indefinite). The ratio is invariant under similarities, so two vertices of
+// the minimizer can be fixed: it is computed by a fixed-point (inverse)
+// iteration on the one factorization of the pinned LSCM matrix, started at
+// the pinned minimizer, keeping the iterate with the lowest ratio (see
+// `internal::pinned_conformal_solve`). Explicit pins (`conformal_pins`) give
+// exactly the pinned minimizer of E_C. The result is scaled to the surface
+// area.
 
 #ifndef CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_CONFORMAL_OPTIMIZER_H
 #define CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_CONFORMAL_OPTIMIZER_H
@@ -35,6 +45,10 @@ namespace CGAL {
 namespace Intrinsic_parameterization {
 
 namespace internal {
+
+/// Refinement steps of the default conformal map towards the free-boundary
+/// minimizer of the reported energy (see `pinned_conformal_solve`).
+constexpr int conformal_free_boundary_steps = 30;
 
 /// Dijkstra distances over the intrinsic edge graph from `source`.
 template <class GT>
@@ -92,19 +106,144 @@ far_boundary_pair(const Intrinsic_triangulation<GT>& tr, const std::vector<std::
   return {{{b, a}}, db[a]};
 }
 
+/// Hessian of the signed UV area 1/2 sum_i x_i (y_{i+1} - y_{i-1}) of a
+/// triangle, in the order (x_0, y_0, x_1, ...). Constant: the area is
+/// quadratic in the UVs.
+inline Eigen::Matrix<double, 6, 6> uv_area_hessian() {
+  Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    H(2 * i, 2 * j + 1) += 0.5;
+    H(2 * j + 1, 2 * i) += 0.5;
+    H(2 * i, 2 * k + 1) -= 0.5;
+    H(2 * k + 1, 2 * i) -= 0.5;
+  }
+  return H;
+}
+
+/// The conformal map with the vertices `pins` fixed at their `uv` values
+/// (the others are ignored): the minimizer of E_C, one SPD solve. With
+/// `max_refinements` > 0 the result is then moved to the free-boundary
+/// minimizer of E_C / A (see the file comment) by the iteration
+/// L_WW w_{k+1} = -L_WP u_P + rho_k (A u_k)_W, rho_k = E_C(u_k) / A(u_k), on
+/// the same factorization (W the free coordinates, P the pinned ones): a
+/// fixed point satisfies L_C u = rho A u away from the pins, and since the
+/// ratio is invariant under similarities, fixing two vertices of its
+/// minimizer loses nothing. Near the minimizer the error contracts by
+/// lambda_1 / nu_1 per step (lambda_1 the minimum ratio, nu_1 the smallest
+/// positive eigenvalue of the pencil with both pins at the origin). The
+/// iterate with the lowest ratio is kept; the iteration stops when the ratio
+/// decreases by less than `tolerance` (relative) or stops decreasing.
+/// Returns the number of solves, 0 on failure (`r` says why).
+inline int pinned_conformal_solve(const std::vector<Face_data>& faces,
+                                  const std::array<std::size_t, 2>& pins, Linear_solver kind,
+                                  int max_refinements, double tolerance, UV_map& uv,
+                                  Optimizer_result& r) {
+  const Conformal_energy energy;
+  const std::size_t n2 = 2 * uv.size();
+  std::vector<int> free_index(n2, -1);
+  std::vector<std::size_t> free_dof;
+  for (std::size_t d = 0; d < n2; ++d)
+    if (d / 2 != pins[0] && d / 2 != pins[1]) {
+      free_index[d] = static_cast<int>(free_dof.size());
+      free_dof.push_back(d);
+    }
+  for (std::size_t d : free_dof)
+    uv[d / 2][d % 2] = 0.0;
+  const int nf = static_cast<int>(free_dof.size());
+  if (nf == 0) return 1;
+  Face_matrix_assembler<2> L;
+  L.initialize(faces, free_index, nf);
+  Eigen::MatrixXd rhs0 = Eigen::MatrixXd::Zero(nf, 1);
+  const Eigen::Vector2d zero = Eigen::Vector2d::Zero();
+  for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+    const Face_data& f = faces[fi];
+    const Eigen::Matrix<double, 6, 6> K =
+        f.rest.is_degenerate() ? degenerate_triangle_stiffness_2()
+                               : triangle_energy_hessian(energy, f.rest, zero, zero, zero, false);
+    L.add(fi, K);
+    Eigen::Matrix<double, 6, 1> u;
+    for (int a = 0; a < 3; ++a)
+      u.segment<2>(2 * a) = uv[f.v[a]];
+    if (u.isZero()) continue;
+    const Eigen::Matrix<double, 6, 1> g = K * u; // the gradient of the pinned values
+    for (int k = 0; k < 6; ++k) {
+      const int row = L.dof(f, k);
+      if (row >= 0) rhs0(row, 0) -= g[k];
+    }
+  }
+  const int bad = first_unconstrained_row(L);
+  if (bad >= 0) {
+    fail(r, Optimizer_status::UNCONSTRAINED_VERTEX, "vertex " + std::to_string(free_dof[bad] / 2));
+    return 0;
+  }
+  Sparse_spd_solver solver(kind);
+  if (!solver.compute(L.matrix())) {
+    fail(r, Optimizer_status::SOLVER_FAILED,
+         std::string(linear_solver_name(solver.kind())) +
+             " factorization failed (matrix not positive definite)");
+    return 0;
+  }
+  const Eigen::Matrix<double, 6, 6> H = uv_area_hessian();
+  Eigen::MatrixXd rhs = rhs0, X;
+  UV_map best;
+  double best_ratio = std::numeric_limits<double>::infinity();
+  int solves = 0;
+  for (int k = 0;; ++k) {
+    if (!solver.solve(rhs, X) || !X.allFinite()) {
+      if (k > 0) break; // keep the best refinement
+      fail(r, Optimizer_status::SOLVER_FAILED, "non-finite solution");
+      return 0;
+    }
+    ++solves;
+    for (int i = 0; i < nf; ++i)
+      uv[free_dof[i] / 2][free_dof[i] % 2] = X(i, 0);
+    if (max_refinements <= 0) return solves;
+    const Energy_value e = evaluate_energy(energy, faces, uv);
+    const double ratio =
+        e.uv_area > 0 ? e.raw / e.uv_area : std::numeric_limits<double>::infinity();
+    if (!(ratio < best_ratio)) break;
+    const bool small_step = best_ratio - ratio <= tolerance * ratio;
+    best_ratio = ratio;
+    best = uv;
+    if (small_step || k >= max_refinements) break;
+    rhs = rhs0;
+    for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+      const Face_data& f = faces[fi];
+      if (f.rest.is_degenerate()) continue;
+      Eigen::Matrix<double, 6, 1> u;
+      for (int a = 0; a < 3; ++a)
+        u.segment<2>(2 * a) = uv[f.v[a]];
+      const Eigen::Matrix<double, 6, 1> au = ratio * (H * u);
+      for (int c = 0; c < 6; ++c) {
+        const int row = L.dof(f, c);
+        if (row >= 0) rhs(row, 0) += au[c];
+      }
+    }
+  }
+  if (!best.empty()) uv.swap(best);
+  return solves;
+}
+
 } // namespace internal
 
 /// \ingroup PkgIntrinsicParameterizationOptimizers
-/// Minimizes the conformal energy (`Conformal_energy`, area-weighted) of
-/// `tr` with a free boundary: two vertices are pinned, at (0, 0) and
-/// (d, 0), d their graph distance (`options.conformal_pins`, by default two
-/// boundary vertices far apart that touch a nondegenerate triangle), and the rest follows from one
-/// sparse SPD solve. With `options.normalize_conformal_area` the map is then scaled about the first
-/// pin to the surface area. `uv` is resized to one entry per vertex; its input values are ignored
-/// (the minimizer is unique for given pins). `reported_energy` is the energy divided by the UV
-/// area. Zero-area triangles contribute no energy and get the weak spring of `harmonic_map()` in
-/// the matrix. Injectivity is not guaranteed (the free boundary may overlap): see
-/// `inverted_triangles`.
+/// Minimizes the reported conformal energy (`Conformal_energy`, area-weighted,
+/// divided by the UV area) of `tr` with a free boundary. By default two
+/// boundary vertices far apart that touch a nondegenerate triangle are
+/// pinned at (0, 0) and (d, 0), d their graph distance, the pinned minimizer
+/// of the energy is computed by one sparse SPD solve, and then refined on the
+/// same factorization towards the free-boundary minimizer of the reported
+/// energy (the two pins keep their places; the others, boundary included,
+/// move; `iterations` counts the solves). With `options.conformal_pins` set,
+/// exactly those two vertices are pinned and the result is the minimizer of
+/// the energy for them (one solve). With `options.normalize_conformal_area`
+/// the map is then scaled about the first pin to the surface area. `uv` is
+/// resized to one entry per vertex; its input values are ignored (the result
+/// is a deterministic function of `tr`). `reported_energy` is the energy
+/// divided by the UV area. Zero-area triangles contribute no energy and get
+/// the weak spring of `harmonic_map()` in the matrix. Injectivity is not
+/// guaranteed (the free boundary may overlap): see `inverted_triangles`.
 template <class GT>
 Optimizer_result conformal_map(const Intrinsic_triangulation<GT>& tr, UV_map& uv,
                                const Optimizer_options& options = Optimizer_options()) {
@@ -120,7 +259,8 @@ Optimizer_result conformal_map(const Intrinsic_triangulation<GT>& tr, UV_map& uv
   const std::vector<internal::Face_data> faces = internal::face_data(tr);
   std::array<std::size_t, 2> pins;
   double dist = 0;
-  if (options.conformal_pins[0] >= 0 || options.conformal_pins[1] >= 0) {
+  const bool explicit_pins = options.conformal_pins[0] >= 0 || options.conformal_pins[1] >= 0;
+  if (explicit_pins) {
     const long a = options.conformal_pins[0], b = options.conformal_pins[1];
     if (a < 0 || b < 0 || a >= static_cast<long>(n) || b >= static_cast<long>(n) || a == b) {
       internal::fail(r, Optimizer_status::INVALID_OPTION,
@@ -139,11 +279,11 @@ Optimizer_result conformal_map(const Intrinsic_triangulation<GT>& tr, UV_map& uv
   if (!(dist > 0) || !std::isfinite(dist)) dist = 1.0; // scale is normalized below anyway
   uv.assign(n, Eigen::Vector2d::Zero());
   uv[pins[1]] = Eigen::Vector2d(dist, 0.0);
-  std::vector<bool> fixed(2 * n, false);
-  for (std::size_t p : pins)
-    fixed[2 * p] = fixed[2 * p + 1] = true;
-  if (internal::quadratic_solve(energy, faces, fixed, options.linear_solver, uv, r)) {
-    r.iterations = 1;
+  const int refinements = explicit_pins ? 0 : internal::conformal_free_boundary_steps;
+  const int solves = internal::pinned_conformal_solve(faces, pins, options.linear_solver,
+                                                      refinements, 1e-6, uv, r);
+  if (solves > 0) {
+    r.iterations = solves;
     r.converged = true;
     if (options.normalize_conformal_area) {
       const Energy_value e = internal::evaluate_energy(energy, faces, uv);
