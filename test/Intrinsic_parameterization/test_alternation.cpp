@@ -6,6 +6,8 @@
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL/Intrinsic_parameterization/Alternating_minimization.h>
+#include <CGAL/Intrinsic_parameterization/Common_subdivision.h>
+#include <CGAL/Intrinsic_parameterization/Normal_coordinates.h>
 #include <CGAL/Intrinsic_parameterization/energies/ARAP_energy.h>
 #include <CGAL/Intrinsic_parameterization/energies/Conformal_energy.h>
 #include <CGAL/Intrinsic_parameterization/energies/Harmonic_energy.h>
@@ -205,4 +207,49 @@ BOOST_AUTO_TEST_CASE(flip_every_k_iterations) {
   check_records_monotone<IP::Symmetric_Dirichlet_energy>(r, "flip_every=5");
   BOOST_TEST(r.inverted_triangles == 0u);
   BOOST_TEST(r.alternation.iterations.back().positions_converged);
+}
+
+// After the alternating minimization, for each energy: the common subdivision
+// (from the normal coordinates that followed every flip) reproduces the
+// intrinsic result: vertex count V + sum max(n_e, 0), input area, and the
+// energy computed from its own 3D positions and UVs equals the reported one.
+template <class Energy>
+void check_subdivision_after_alternation() {
+  for (const std::string& name : kMeshes) {
+    const Mesh mesh = ip_test::load(ip_test::repo_mesh(name));
+    Tr tr(mesh);
+    const IP::Normal_coordinates<> nc(tr);
+    const double area = tr.total_area();
+    const IP::Parameterization_result<> r = IP::parameterize(tr, Energy(), IP::UV_map());
+    BOOST_TEST_REQUIRE(r.ok(), name << ": " << r.message);
+    const IP::Common_subdivision sub = IP::make_common_subdivision(mesh, tr, nc, r.uv);
+    BOOST_TEST_REQUIRE(sub.is_valid(), name << ": " << sub.error());
+    BOOST_TEST(sub.mesh().number_of_vertices() ==
+               mesh.number_of_vertices() + nc.total_crossings());
+    const Tr sub_tr(sub.mesh());
+    BOOST_TEST(std::abs(sub_tr.total_area() - area) <= 1e-12 * area);
+    IP::UV_map uv(sub.mesh().number_of_vertices());
+    for (auto v : sub.mesh().vertices()) {
+      const auto p = get(sub.uv_map(), v);
+      uv[v.idx()] = Eigen::Vector2d(p.x(), p.y());
+    }
+    const IP::Energy_value e = IP::evaluate_energy(Energy(), sub_tr, uv);
+    BOOST_TEST(std::abs(e.reported - r.energy) <= 1e-9 * std::abs(r.energy),
+               name << ": subdivision energy " << e.reported << " vs intrinsic " << r.energy);
+    if (Energy::is_barrier) BOOST_TEST(IP::count_inverted_triangles(sub_tr, uv).not_positive() == 0u);
+    BOOST_TEST_MESSAGE(Energy::name() << " " << name << ": subdivision " << sub.statistics().vertices
+                                      << " vertices (ratio " << sub.statistics().vertex_ratio << ")");
+  }
+}
+BOOST_AUTO_TEST_CASE(subdivision_after_alternation_harmonic) {
+  check_subdivision_after_alternation<IP::Harmonic_energy>();
+}
+BOOST_AUTO_TEST_CASE(subdivision_after_alternation_conformal) {
+  check_subdivision_after_alternation<IP::Conformal_energy>();
+}
+BOOST_AUTO_TEST_CASE(subdivision_after_alternation_arap) {
+  check_subdivision_after_alternation<IP::ARAP_energy>();
+}
+BOOST_AUTO_TEST_CASE(subdivision_after_alternation_symmetric_dirichlet) {
+  check_subdivision_after_alternation<IP::Symmetric_Dirichlet_energy>();
 }
