@@ -312,7 +312,10 @@ void print_pair(std::ostream& os, const std::vector<Mesh_result>& results, Metho
       } else if (std::isfinite(er)) {
         ++compared;
         energy_ratio.push_back(er);
-        if (a.energy <= b.energy + energy_tol * std::abs(b.energy)) ++ours_le;
+        // absolute floor: energies that are zero up to rounding (planar meshes) count as equal;
+        // the reported conformal energy is dimensionless, the others scale with the area
+        const double floor = 1e-12 * (ours == C_OURS ? 1.0 : m.area);
+        if (a.energy <= b.energy + energy_tol * std::abs(b.energy) + floor) ++ours_le;
       }
     }
   }
@@ -321,8 +324,9 @@ void print_pair(std::ostream& os, const std::vector<Mesh_result>& results, Metho
      << fmt(quantile(time_ratio, 0), 3) << ", max " << fmt(quantile(time_ratio, 1), 3) << " over "
      << time_ratio.size() << " meshes (wall clock); CPU time ratio median "
      << fmt(median(cpu_ratio), 3) << ", 95th pct " << fmt(quantile(cpu_ratio, 0.95), 3) << "\n";
-  os << "summary " << title << ": energy ours <= cgal (rel. tol " << energy_tol << ") on "
-     << ours_le << "/" << compared << " meshes where cgal has no inverted triangle"
+  os << "summary " << title << ": energy ours <= cgal (rel. tol " << energy_tol
+     << ", abs. 1e-12 x area) on " << ours_le << "/" << compared
+     << " meshes where cgal has no inverted triangle"
      << "; energy ratio ours/cgal median " << fmt(median(energy_ratio), 6) << ", max "
      << fmt(quantile(energy_ratio, 1), 6) << "\n";
   os << "summary " << title << ": meshes with inverted triangles: ours " << ours_inverted_meshes

@@ -138,8 +138,15 @@ def main():
               % stats.get("energy"))
         e = stats.get("energy")
         check(e is not None and math.isfinite(e), "energy is finite")
-    check(stats.get("V") == ev["vertices"], "V %r == evaluator's %r" % (stats.get("V"),
-                                                                       ev["vertices"]))
+    if stats.get("uv_obj_is_common_subdivision"):
+        # the common subdivision: V + one vertex per crossing, stated in stats.json
+        check(stats.get("subdivision_vertices") == ev["vertices"],
+              "subdivision vertices %r == evaluator's %r"
+              % (stats.get("subdivision_vertices"), ev["vertices"]))
+        check(ev["vertices"] >= stats.get("V", 0), "subdivision has at least the input vertices")
+    else:
+        check(stats.get("V") == ev["vertices"], "V %r == evaluator's %r" % (stats.get("V"),
+                                                                           ev["vertices"]))
     if not stats.get("uv_obj_is_common_subdivision"):
         check(stats.get("F") == ev["faces"], "F %r == evaluator's %r" % (stats.get("F"),
                                                                         ev["faces"]))
