@@ -498,17 +498,6 @@ std::string stats_json(const Run_context& ctx, const IP::Parameterization_option
   return j.str();
 }
 
-bool write_file(const std::string& path, const std::string& text, std::string& error) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (out) out << text;
-  if (out) out.close();
-  if (!out) {
-    error = "cannot write '" + path + "'";
-    return false;
-  }
-  return true;
-}
-
 std::string format_number(double x) {
   std::ostringstream os;
   os.imbue(std::locale::classic());
@@ -542,7 +531,7 @@ int run(Run_context& ctx) {
   if (res.code == IP::Error_code::OPTIMIZER_FAILED || !res.triangulation) {
     std::cerr << "error: " << Energy::name() << " optimization failed: " << res.message << "\n";
     ctx.seconds.total = seconds_since(ctx.start);
-    if (!write_file(stats_path,
+    if (!IP::IO::internal::write_text_file(stats_path,
                     stats_json<Energy>(ctx, opt, res, cli.compare_baseline ? &baseline : nullptr,
                                        nullptr, "optimizer_failed", res.message),
                     error))
@@ -582,7 +571,7 @@ int run(Run_context& ctx) {
     message = rep.message;
     code = EXIT_BAD_INPUT;
   }
-  if (!write_file(stats_path,
+  if (!IP::IO::internal::write_text_file(stats_path,
                   stats_json<Energy>(ctx, opt, res, cli.compare_baseline ? &baseline : nullptr,
                                      &rep, status, message),
                   error)) {

@@ -23,6 +23,8 @@
 #ifndef CGAL_INTRINSIC_PARAMETERIZATION_IO_WRITE_INTRINSIC_OBJ_H
 #define CGAL_INTRINSIC_PARAMETERIZATION_IO_WRITE_INTRINSIC_OBJ_H
 
+#include <CGAL/Intrinsic_parameterization/IO/file_utils.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -103,21 +105,6 @@ inline std::string file_name_part(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-inline bool write_whole_file(const std::string& path, const std::string& content,
-                             std::string& error) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    error = "cannot open '" + path + "' for writing (does the directory exist?)";
-    return false;
-  }
-  out.write(content.data(), std::streamsize(content.size()));
-  out.close();
-  if (!out) {
-    error = "error while writing '" + path + "'";
-    return false;
-  }
-  return true;
-}
 
 } // namespace internal
 
@@ -248,8 +235,8 @@ write_intrinsic_obj(const std::string& obj_path, const std::string& lengths_path
     len << std::get<0>(e) << ' ' << std::get<1>(e) << ' ' << std::get<2>(e) << '\n';
 
   std::string message;
-  if (!internal::write_whole_file(obj_path, obj.str(), message) ||
-      !internal::write_whole_file(lengths_path, len.str(), message)) {
+  if (!internal::write_text_file(obj_path, obj.str(), message) ||
+      !internal::write_text_file(lengths_path, len.str(), message)) {
     error = "write_intrinsic_obj: " + message;
     return false;
   }

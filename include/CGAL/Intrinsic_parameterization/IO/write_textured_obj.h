@@ -23,6 +23,7 @@
 #define CGAL_INTRINSIC_PARAMETERIZATION_IO_WRITE_TEXTURED_OBJ_H
 
 #include <CGAL/Intrinsic_parameterization/IO/checker_texture.h>
+#include <CGAL/Intrinsic_parameterization/IO/file_utils.h>
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -66,29 +67,6 @@ struct Textured_obj_options {
 };
 
 namespace internal {
-
-inline std::string join_path(const std::string& dir, const std::string& name) {
-  if (dir.empty()) return name;
-  if (dir.back() == '/') return dir + name;
-  return dir + "/" + name;
-}
-
-// Writes `content` to `path`; false with a message if it cannot.
-inline bool write_text_file(const std::string& path, const std::string& content,
-                            std::string& error) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    error = "cannot open '" + path + "' for writing (does the directory exist?)";
-    return false;
-  }
-  out.write(content.data(), std::streamsize(content.size()));
-  out.close();
-  if (!out) {
-    error = "error while writing '" + path + "'";
-    return false;
-  }
-  return true;
-}
 
 inline void set_up_number_stream(std::ostringstream& os) {
   os.imbue(std::locale::classic());
