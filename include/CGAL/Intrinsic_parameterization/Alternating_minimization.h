@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -57,6 +58,12 @@ struct Alternation_options {
   /// flips, which reaches the same kind of fixed point with far fewer inner
   /// iterations. Ignored for direct (quadratic) solvers.
   std::size_t warm_flip_every = 0;
+  /// Stop when a whole outer iteration (flip pass + re-optimization) lowered
+  /// the energy by at most this fraction of it: flips whose gains are at the
+  /// level of the optimizer's own tolerance cannot change the result, and
+  /// without this test a mesh whose flips each gain ~1e-14 would keep going
+  /// until `max_outer`. Only applied between converged position steps.
+  double relative_outer_tolerance = 1e-9;
   /// Cap on outer iterations (reported when hit); with an inner budget the
   /// cap also bounds the total inner iterations by `max_outer` × budget.
   std::size_t max_outer = 100;
@@ -83,6 +90,7 @@ struct Alternation_result {
   double energy = 0;          ///< final raw energy
   std::size_t total_flips = 0;
   bool hit_max_outer = false;
+  bool stopped_by_outer_tolerance = false; ///< see `Alternation_options::relative_outer_tolerance`
   double seconds = 0;
 };
 
@@ -128,6 +136,15 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
     rec.position_iterations = p.iterations;
     rec.positions_converged = p.converged;
     rec.energy_after_flips = p.energy;
+    if (outer > 0 && p.converged && res.iterations.back().positions_converged &&
+        res.iterations.back().energy_after_positions - p.energy <=
+            options.relative_outer_tolerance * std::abs(p.energy)) {
+      // the last outer iteration gained nothing worth another one
+      res.energy = p.energy;
+      res.iterations.push_back(rec);
+      res.stopped_by_outer_tolerance = true;
+      break;
+    }
     if (options.flips) {
       t = Clock::now();
       rec.flip_pass = flip_pass(tr, uv, energy, options.flip);
