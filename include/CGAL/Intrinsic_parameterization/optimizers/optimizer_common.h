@@ -137,6 +137,20 @@ inline double surface_area(const std::vector<Face_data>& faces) {
   return a;
 }
 
+// Factorizes the SPD matrix `A` with the solver `kind` and solves A X = rhs;
+// false with an error in `r` (naming the solver) when either step fails.
+template <class Matrix, class Rhs>
+bool factorize_and_solve(Linear_solver kind, const Matrix& A, const Rhs& rhs, Eigen::MatrixXd& X,
+                         Optimizer_result& r) {
+  Sparse_spd_solver solver(kind);
+  if (!solver.compute(A))
+    return fail(r, Optimizer_status::SOLVER_FAILED,
+                std::string(linear_solver_name(solver.kind())) +
+                    " factorization failed (matrix not positive definite)");
+  if (!solver.solve(rhs, X)) return fail(r, Optimizer_status::SOLVER_FAILED, "non-finite solution");
+  return true;
+}
+
 /// Solves the scalar problem sum_f w_fᵀ K_f w_f -> min for both UV
 /// coordinates, with the vertices marked in `fixed` kept at their `uv`
 /// values: one sparse SPD matrix (free vertices only), two right-hand sides.
@@ -176,13 +190,8 @@ bool solve_scalar_dirichlet(const std::vector<Face_data>& faces, const std::vect
       return fail(r, Optimizer_status::UNCONSTRAINED_VERTEX,
                   "vertex " + std::to_string(free_vertex[bad]));
   }
-  Sparse_spd_solver solver(kind);
-  if (!solver.compute(A.matrix()))
-    return fail(r, Optimizer_status::SOLVER_FAILED,
-                std::string(linear_solver_name(solver.kind())) +
-                    " factorization failed (matrix not positive definite)");
   Eigen::MatrixXd X;
-  if (!solver.solve(rhs, X)) return fail(r, Optimizer_status::SOLVER_FAILED, "non-finite solution");
+  if (!factorize_and_solve(kind, A.matrix(), rhs, X, r)) return false;
   for (int i = 0; i < nf; ++i)
     uv[free_vertex[i]] = X.row(i).transpose();
   return true;
@@ -225,13 +234,8 @@ bool quadratic_solve(const DistortionEnergy& energy, const std::vector<Face_data
   if (bad >= 0)
     return fail(r, Optimizer_status::UNCONSTRAINED_VERTEX,
                 "vertex " + std::to_string(free_dof[bad] / 2));
-  Sparse_spd_solver solver(kind);
-  if (!solver.compute(A.matrix()))
-    return fail(r, Optimizer_status::SOLVER_FAILED,
-                std::string(linear_solver_name(solver.kind())) +
-                    " factorization failed (matrix not positive definite)");
   Eigen::MatrixXd X;
-  if (!solver.solve(rhs, X)) return fail(r, Optimizer_status::SOLVER_FAILED, "non-finite solution");
+  if (!factorize_and_solve(kind, A.matrix(), rhs, X, r)) return false;
   for (int i = 0; i < nf; ++i)
     uv[free_dof[i] / 2][free_dof[i] % 2] += X(i, 0);
   return true;
