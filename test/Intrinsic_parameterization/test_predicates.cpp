@@ -571,6 +571,80 @@ BOOST_AUTO_TEST_CASE(random_against_rational_reference) {
                                 << " convex, " << zero << " cocircular");
 }
 
+BOOST_AUTO_TEST_CASE(semi_static_filter_boundary) {
+  // Diamonds whose polynomials are within a few hundred ulps of zero
+  // (cocircular and flat-at-i quads perturbed by k·2^-52 relative, k small),
+  // at scales around the filter's range limits 2^±200: whenever the
+  // semi-static stage answers, the answer is the exact one; it must answer
+  // often (most cases) and also abstain near zero (the later stages decide).
+  Rng rng(4242);
+  std::vector<Diamond> base;
+  const Adversarial& a = adversarial();
+  base.insert(base.end(), a.cocircular.begin(), a.cocircular.end());
+  base.insert(base.end(), a.degenerate.begin(), a.degenerate.end());
+  for (int it = 0; it < 300; ++it) { // rounded cocircular and nearly flat ones
+    Diamond d = random_diamond(rng);
+    while (!(rational_reference<CGAL::Mpzf>(d).valid_k && rational_reference<CGAL::Mpzf>(d).valid_l))
+      d = random_diamond(rng);
+    base.push_back(d);
+  }
+  auto at = [](Diamond& e, int m) -> double& {
+    double* p[5] = {&e.l_ij, &e.l_jk, &e.l_ki, &e.l_il, &e.l_lj};
+    return *p[m];
+  };
+  std::size_t cases = 0, decided_delaunay = 0, abstained_delaunay = 0, decided_convex = 0,
+              abstained_convex = 0, near_decided = 0, disagreements = 0;
+  const double scales[] = {1.0, 0x1p-199, 0x1p-200, 0x1p-201, 0x1p+199, 0x1p+200, 0x1p+201,
+                           0.1, 3.0e-61, 1.0e60};
+  for (const Diamond& d0 : base)
+    for (int k : {0, 1, -1, 2, -3, 5, 8, -13, 21, 64, -200}) {
+      Diamond d = d0;
+      const int m = int(rng() % 5);
+      at(d, m) *= 1 + k * 0x1p-52;
+      const double s = scales[rng() % (sizeof(scales) / sizeof(scales[0]))];
+      for (int q = 0; q < 5; ++q)
+        at(d, q) *= s;
+      const Answer ref = rational_reference<CGAL::Mpzf>(d);
+      ++cases;
+      if (!(predicates_answer(d) == ref)) ++disagreements;
+      if (!(ref.valid_k && ref.valid_l)) continue;
+      const CGAL::Uncertain<CGAL::Sign> ds =
+          IP::internal::delaunay_sign_semi_static(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj);
+      if (CGAL::is_certain(ds)) {
+        ++decided_delaunay;
+        if (CGAL::get_certain(ds) != ref.delaunay) ++disagreements;
+        // |P| / M below 2^-40: decided within ~1000x of the error bound
+        const double L = d.l_ij * d.l_ij, sk = d.l_ki * d.l_ki + d.l_jk * d.l_jk,
+                     sl = d.l_il * d.l_il + d.l_lj * d.l_lj;
+        const double P = (sk - L) * d.l_il * d.l_lj + (sl - L) * d.l_ki * d.l_jk;
+        const double M = (sk + L) * d.l_il * d.l_lj + (sl + L) * d.l_ki * d.l_jk;
+        if (std::abs(P) < 0x1p-40 * M) ++near_decided;
+      } else {
+        ++abstained_delaunay;
+      }
+      const CGAL::Uncertain<bool> cs =
+          IP::internal::convex_at_i_and_j_semi_static(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj);
+      if (CGAL::is_certain(cs)) {
+        ++decided_convex;
+        if (CGAL::get_certain(cs) != ref.convex) ++disagreements;
+      } else {
+        ++abstained_convex;
+      }
+    }
+  BOOST_TEST(disagreements == 0u);
+  BOOST_TEST(decided_delaunay > cases / 3);
+  BOOST_TEST(decided_convex > cases / 3);
+  BOOST_TEST(abstained_delaunay > 100u);
+  BOOST_TEST(abstained_convex > 100u);
+  BOOST_TEST(near_decided > 100u);
+  BOOST_TEST_MESSAGE("semi-static boundary: " << cases << " diamonds, Delaunay decided "
+                                              << decided_delaunay << " (" << near_decided
+                                              << " within 2^-40 of zero), abstained "
+                                              << abstained_delaunay << "; convexity decided "
+                                              << decided_convex << ", abstained "
+                                              << abstained_convex);
+}
+
 BOOST_AUTO_TEST_CASE(exact_stage_number_types_agree) {
   // the generic polynomials give the same answers in Mpzf and Exact_rational
   for (const Diamond& d : adversarial().all) {

@@ -33,6 +33,7 @@
 #include <map>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -248,6 +249,12 @@ public:
     return check_flip(diamond(e));
   }
   Flip_status check_flip(const Diamond& d) const {
+    double new_length;
+    return check_flip(d, new_length);
+  }
+  /// Same as `check_flip(d)`; when the status is `OK`, `new_length` receives
+  /// `flipped_length(d)` (computed once, for `flip(d, new_length)`).
+  Flip_status check_flip(const Diamond& d, double& new_length) const {
     if (d.k == d.l) return Flip_status::SAME_OPPOSITE_VERTEX;
     if (!is_strictly_convex_diamond(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj))
       return Flip_status::NOT_CONVEX;
@@ -257,11 +264,15 @@ public:
     const double n = flipped_length(d);
     if (!is_valid_triangle(n, d.l_lj, d.l_jk) || !is_valid_triangle(n, d.l_ki, d.l_il))
       return Flip_status::DEGENERATE_RESULT;
+    new_length = n;
     return Flip_status::OK;
   }
 
-  /// Whether `u` and `v` are joined by an edge (walks around `u`).
+  /// Whether `u` and `v` are joined by an edge (walks around the one of
+  /// lower degree).
   bool are_adjacent(vertex_descriptor u, vertex_descriptor v) const {
+    if (m_degree[v.idx()] < m_degree[u.idx()]) std::swap(u, v);
+    if (m_degree[u.idx()] == 0) return false; // isolated vertex
     const halfedge_descriptor start = m_mesh.halfedge(u); // ends at u
     halfedge_descriptor h = start;
     do {

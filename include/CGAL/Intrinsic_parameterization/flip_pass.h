@@ -26,7 +26,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
-#include <deque>
 #include <limits>
 #include <random>
 #include <type_traits>
@@ -145,14 +144,16 @@ struct Flip_candidate {
   bool decreases(double tau) const { return delta < -tau * magnitude; }
 };
 
-template <class Energy, class Tr>
+// `old_faces(f, g, &energy, &magnitude)` gives the summed energy and
+// magnitude of the two faces of the diamond (from a cache or computed on
+// demand). The UV test comes before any energy evaluation.
+template <class Energy, class Tr, class OldFaces>
 Flip_candidate evaluate_flip(const Energy& energy, const Tr& tr, const typename Tr::Diamond& d,
-                             const std::vector<Eigen::Vector2d>& uv,
-                             const std::vector<double>& face_energy_cache,
-                             const std::vector<double>& face_magnitude_cache) {
+                             const std::vector<Eigen::Vector2d>& uv, OldFaces&& old_faces) {
   typedef CGAL::Epick::Point_2 P2;
   Flip_candidate c;
-  c.status = tr.check_flip(d);
+  double new_length = 0;
+  c.status = tr.check_flip(d, new_length);
   if (c.status != Flip_status::OK) return c;
   const Eigen::Vector2d &ui = uv[d.i.idx()], &uj = uv[d.j.idx()], &uk = uv[d.k.idx()],
                         &ul = uv[d.l.idx()];
@@ -160,15 +161,14 @@ Flip_candidate evaluate_flip(const Energy& energy, const Tr& tr, const typename 
                                            P2(uk.x(), uk.y()), P2(ul.x(), ul.y()));
   if (!c.uv_convex) return c;
   const auto& m = tr.mesh();
-  c.new_length = Tr::flipped_length(d);
+  c.new_length = new_length;
   // new triangles (k, l, j) and (l, k, i)
   const Rest_triangle t1(c.new_length, d.l_lj, d.l_jk), t2(c.new_length, d.l_ki, d.l_il);
   const double e1 = triangle_energy(energy, t1, uk, ul, uj);
   const double e2 = triangle_energy(energy, t2, ul, uk, ui);
-  const std::size_t f = m.face(d.h).idx(), g = m.face(m.opposite(d.h)).idx();
-  c.old_energy = face_energy_cache[f] + face_energy_cache[g];
-  c.magnitude = face_magnitude_cache[f] + face_magnitude_cache[g] +
-                triangle_energy_magnitude(energy, t1, e1, uk, ul, uj) +
+  double old_magnitude = 0;
+  old_faces(m.face(d.h), m.face(m.opposite(d.h)), &c.old_energy, &old_magnitude);
+  c.magnitude = old_magnitude + triangle_energy_magnitude(energy, t1, e1, uk, ul, uj) +
                 triangle_energy_magnitude(energy, t2, e2, ul, uk, ui);
   c.delta = (e1 + e2) - c.old_energy;
   if (!std::isfinite(c.delta)) c.delta = std::numeric_limits<double>::infinity();
@@ -194,9 +194,32 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
   Flip_pass_statistics st;
   const std::size_t max_flips = options.max_flips ? options.max_flips : 20 * m.number_of_edges();
 
-  std::vector<double> fe(m.number_of_faces()), fm(m.number_of_faces());
-  for (auto f : m.faces())
-    fe[f.idx()] = internal::face_energy(energy, tr, m.halfedge(f), uv, &fm[f.idx()]);
+  // Face energy cache (energy and magnitude per face, from the face's own
+  // halfedge, which a flip sets to the new edge: entries stay bit-identical
+  // to a fresh evaluation). With the Delaunay prefilter almost every edge is
+  // skipped before any energy is needed, so the two faces of a candidate are
+  // then evaluated on demand instead (the same values, nothing per face).
+  const bool cached = !options.delaunay_prefilter;
+  std::vector<double> fe, fm;
+  if (cached) {
+    fe.resize(m.number_of_faces());
+    fm.resize(m.number_of_faces());
+    for (auto f : m.faces())
+      fe[f.idx()] = internal::face_energy(energy, tr, m.halfedge(f), uv, &fm[f.idx()]);
+  }
+  auto old_faces = [&](typename Tr::face_descriptor f, typename Tr::face_descriptor g,
+                       double* e, double* mag) {
+    if (cached) {
+      *e = fe[f.idx()] + fe[g.idx()];
+      *mag = fm[f.idx()] + fm[g.idx()];
+    } else {
+      double mf = 0, mg = 0;
+      const double ef = internal::face_energy(energy, tr, m.halfedge(f), uv, &mf);
+      const double eg = internal::face_energy(energy, tr, m.halfedge(g), uv, &mg);
+      *e = ef + eg;
+      *mag = mf + mg;
+    }
+  };
 
   // Evaluates e and flips it when accepted (the face energy cache follows).
   auto try_flip = [&](edge_descriptor e) -> bool {
@@ -207,7 +230,7 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
       ++st.skipped_delaunay;
       return false;
     }
-    const internal::Flip_candidate c = internal::evaluate_flip(energy, tr, d, uv, fe, fm);
+    const internal::Flip_candidate c = internal::evaluate_flip(energy, tr, d, uv, old_faces);
     switch (c.status) {
     case Flip_status::OK:
       break;
@@ -242,9 +265,11 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
       st.records.push_back({e.idx(), c.delta,
                             is_locally_delaunay(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj)});
     const halfedge_descriptor h = tr.flip(d, c.new_length);
-    const std::size_t f = m.face(h).idx(), g = m.face(m.opposite(h)).idx();
-    fe[f] = internal::face_energy(energy, tr, h, uv, &fm[f]);
-    fe[g] = internal::face_energy(energy, tr, m.opposite(h), uv, &fm[g]);
+    if (cached) {
+      const std::size_t f = m.face(h).idx(), g = m.face(m.opposite(h)).idx();
+      fe[f] = internal::face_energy(energy, tr, h, uv, &fm[f]);
+      fe[g] = internal::face_energy(energy, tr, m.opposite(h), uv, &fm[g]);
+    }
     ++st.flips;
     st.energy_change += c.delta;
     return true;
@@ -273,7 +298,7 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
       if (options.delaunay_prefilter &&
           is_locally_delaunay(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj))
         return -1.0;
-      const internal::Flip_candidate c = internal::evaluate_flip(energy, tr, d, uv, fe, fm);
+      const internal::Flip_candidate c = internal::evaluate_flip(energy, tr, d, uv, old_faces);
       if (c.status != Flip_status::OK || !c.uv_convex) return -1.0;
       return -c.delta - options.tau * c.magnitude; // > 0: worth flipping
     };
@@ -306,18 +331,24 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
     }
   } else {
     // FIFO queue or seeded random bag over the pending edges
+    // (the FIFO is a ring buffer: an edge is queued at most once at a time)
     std::vector<edge_descriptor> pending;
-    std::deque<edge_descriptor> fifo;
+    std::vector<edge_descriptor> fifo;
+    std::size_t head = 0, tail = 0, size = 0;
     std::vector<char> queued(m.number_of_edges(), 0);
     std::mt19937_64 rng(options.seed);
     const bool random = options.order == Flip_order::Random;
+    if (!random) fifo.resize(m.number_of_edges() + 1);
     auto push = [&](edge_descriptor e) {
       if (queued[e.idx()] || m.is_border(e)) return;
       queued[e.idx()] = 1;
-      if (random)
+      if (random) {
         pending.push_back(e);
-      else
-        fifo.push_back(e);
+      } else {
+        fifo[tail] = e;
+        if (++tail == fifo.size()) tail = 0;
+        ++size;
+      }
     };
     for (edge_descriptor e : m.edges()) push(e);
     for (;;) {
@@ -330,9 +361,10 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
         pending[k] = pending.back();
         pending.pop_back();
       } else {
-        if (fifo.empty()) break;
-        e = fifo.front();
-        fifo.pop_front();
+        if (size == 0) break;
+        e = fifo[head];
+        if (++head == fifo.size()) head = 0;
+        --size;
       }
       queued[e.idx()] = 0;
       if (!try_flip(e)) {

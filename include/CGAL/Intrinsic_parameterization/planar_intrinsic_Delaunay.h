@@ -14,7 +14,6 @@
 #include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
 
 #include <cstddef>
-#include <deque>
 #include <vector>
 
 namespace CGAL {
@@ -49,45 +48,65 @@ Delaunay_flip_statistics make_planar_intrinsic_Delaunay(Intrinsic_triangulation<
   if (max_flips == 0) max_flips = 50 * tr.number_of_edges() + 100;
 
   Delaunay_flip_statistics st;
-  std::deque<edge_descriptor> queue;
-  std::vector<char> queued(m.number_of_edges(), 0);
-  for (edge_descriptor e : m.edges())
-    if (!m.is_border(e)) {
-      queue.push_back(e);
-      queued[e.idx()] = 1;
+  const std::size_t ne = m.number_of_edges();
+  // FIFO of edges as a ring buffer: an edge is queued at most once at a time
+  // (`queued`), so `ne` slots suffice and nothing is allocated per flip.
+  std::vector<edge_descriptor> ring(ne + 1);
+  std::size_t head = 0, tail = 0, size = 0;
+  std::vector<char> queued(ne, 0);
+  // Edges found non-Delaunay and left unflipped (blocked, rounding tie) when
+  // last examined: the only candidates for the final statistics, since every
+  // edge whose diamond changes is queued and examined again.
+  std::vector<char> left(ne, 0);
+  std::vector<edge_descriptor> left_list;
+  auto enqueue = [&](edge_descriptor e) {
+    queued[e.idx()] = 1;
+    ring[tail] = e;
+    if (++tail == ring.size()) tail = 0;
+    ++size;
+  };
+  auto mark_left = [&](edge_descriptor e) {
+    if (!left[e.idx()]) {
+      left[e.idx()] = 1;
+      left_list.push_back(e);
     }
+  };
+  for (edge_descriptor e : m.edges())
+    if (!m.is_border(e)) enqueue(e);
   auto push = [&](halfedge_descriptor h) {
     const edge_descriptor e = m.edge(h);
-    if (!queued[e.idx()] && !m.is_border(e)) {
-      queued[e.idx()] = 1;
-      queue.push_back(e);
-    }
+    if (!queued[e.idx()] && !m.is_border(e)) enqueue(e);
   };
   // A blocked edge can become flippable when a flip elsewhere removes the
   // edge that blocked it or raises an endpoint's degree: when the queue runs
   // dry, blocked edges are swept back in until a sweep finds none.
   std::vector<edge_descriptor> blocked;
   for (;;) {
-    while (!queue.empty()) {
-      const edge_descriptor e = queue.front();
-      queue.pop_front();
+    while (size > 0) {
+      const edge_descriptor e = ring[head];
+      if (++head == ring.size()) head = 0;
+      --size;
       queued[e.idx()] = 0;
       ++st.candidates;
       const typename Tr::Diamond d = tr.diamond(e);
-      if (is_locally_delaunay(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj)) continue;
-      if (tr.check_flip(d) != Flip_status::OK) {
+      if (is_locally_delaunay(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj)) {
+        left[e.idx()] = 0;
+        continue;
+      }
+      mark_left(e);
+      double new_length = 0;
+      if (tr.check_flip(d, new_length) != Flip_status::OK) {
         blocked.push_back(e);
         continue;
       }
       if (st.flips == max_flips) {
         st.hit_flip_limit = true;
-        queue.clear();
         break;
       }
-      const double new_length = Tr::flipped_length(d);
       const typename Tr::Diamond f = Tr::flipped_diamond(d, new_length);
       if (!is_locally_delaunay(f.l_ij, f.l_jk, f.l_ki, f.l_il, f.l_lj)) continue; // rounding tie
       const halfedge_descriptor h = tr.flip(d, new_length);
+      left[e.idx()] = 0; // Delaunay now (tested just above)
       ++st.flips;
       const halfedge_descriptor o = m.opposite(h);
       push(m.next(h));
@@ -105,17 +124,26 @@ Delaunay_flip_statistics make_planar_intrinsic_Delaunay(Intrinsic_triangulation<
     blocked.clear();
     if (!again) break;
   }
-  for (edge_descriptor e : m.edges()) {
-    if (tr.is_locally_delaunay(e)) continue;
+  // Final classification of the edges that are not locally Delaunay. After a
+  // complete run these are among `left_list`; after hitting the flip limit
+  // unexamined edges may be too, so every edge is checked.
+  auto classify = [&](edge_descriptor e) {
+    if (tr.is_locally_delaunay(e)) return;
     const typename Tr::Diamond d = tr.diamond(e);
     const Flip_status s = tr.check_flip(d);
     if (s == Flip_status::OK) {
       ++st.rounding_ties;
-      continue;
+      return;
     }
     ++st.blocked;
     if (s == Flip_status::EDGE_EXISTS) ++st.blocked_edge_exists;
     if (s == Flip_status::DEGREE_TOO_LOW) ++st.blocked_degree;
+  };
+  if (st.hit_flip_limit) {
+    for (edge_descriptor e : m.edges()) classify(e);
+  } else {
+    for (edge_descriptor e : left_list)
+      if (left[e.idx()]) classify(e);
   }
   return st;
 }

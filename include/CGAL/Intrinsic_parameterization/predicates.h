@@ -15,10 +15,13 @@
 // The law of cosines turns cos θ + cos φ into a rational function whose
 // denominator is positive, so each predicate becomes the sign of a small
 // polynomial in the five lengths (degree 3 for convexity, 4 for Delaunay).
-// Each polynomial is evaluated once, generically on the number type: first
-// with CGAL::Interval_nt under CGAL::Protect_FPU_rounding (the idiom of
-// CGAL/Filtered_predicate.h), and only when the interval cannot decide with an
-// exact number type (CGAL::Mpzf when available, else CGAL::Exact_rational).
+// Each polynomial is decided in three stages: a semi-static filter (plain
+// double evaluation against a forward error bound, no rounding-mode switch;
+// see `internal::Semi_static_bound`), then CGAL::Interval_nt under
+// CGAL::Protect_FPU_rounding (the idiom of CGAL/Filtered_predicate.h), and
+// only when the interval cannot decide an exact number type (CGAL::Mpzf when
+// available, else CGAL::Exact_rational). The last two stages evaluate the
+// same generic code on their number type.
 // Triangle validity is decided exactly in plain double arithmetic.
 
 #ifndef CGAL_INTRINSIC_PARAMETERIZATION_PREDICATES_H
@@ -125,6 +128,76 @@ struct Length_intervals {
   }
 };
 
+/// Semi-static stage (both triangles already known to be valid, so all five
+/// lengths are finite and positive). Error analysis, standard model
+/// fl(a ∘ b) = (a ∘ b)(1 + δ), |δ| ≤ u = 2^-53, γ_n = nu/(1 − nu):
+///
+/// Delaunay, P = D_k·p_k + D_l·p_l with D_k = (l_ki² + l_jk²) − l², p_k =
+/// l_il·l_lj. Let S_k = l_ki² + l_jk² + l². The computed fl(D_k) = D_k + e_k
+/// with |e_k| ≤ γ3·S_k (two rounded squares and a sum, γ2·S_k, then the
+/// rounded difference, u·|D_k + γ2 S_k|); fl(fl(D_k)·fl(p_k)) = D_k p_k + E_k
+/// with |E_k| ≤ (γ2 + γ3 + γ2γ3)·S_k·p_k ≤ γ5·S_k·p_k; the final sum adds
+/// u·(1 + γ5)·M, so |fl(P) − P| ≤ γ6·M with M = S_k·p_k + S_l·p_l.
+/// Convexity at i, A = (L + P_k)·l_il + (L + P_l)·l_ki with L = l_ij², P_k =
+/// (l_ki − l_jk)(l_ki + l_jk) (relative error γ3): fl(L + P_k) = L + P_k + e
+/// with |e| ≤ γ4·(L + |P_k|), the product adds u, the sum u again: |fl(A) −
+/// A| ≤ γ6·M with M = (L + |P_k|)·l_il + (L + |P_l|)·l_ki; at j the same with
+/// L − P_k, L − P_l and l_lj, l_jk.
+/// M is evaluated in floating point from the same rounded terms, all
+/// nonnegative, so fl(M) ≥ (1 − γ6)·M and γ6·M ≤ 6u(1 + 13u)·fl(M). The
+/// filter uses 8u·fl(M) = 2^-50·fl(M) (an exact product): a sign is certain
+/// when |fl(P)| exceeds it. This holds without underflow and overflow; with
+/// every length in [2^-200, 2^200] nothing overflows (degree ≤ 4, so terms
+/// < 2^803), squares and products of two lengths are normal (≥ 2^-400), sums
+/// and differences that underflow are exact, and the only products that can
+/// underflow (a tiny difference times a length or a product) add at most
+/// 2^-1074 each, far below the spare 2u·fl(M) ≥ 2^-652. Outside that range
+/// the filter abstains and the interval stage (which rescales) decides.
+struct Semi_static_bound {
+  static constexpr double relative = 0x1p-50; // 8u
+  static bool in_range(double a, double b, double c, double d, double e) {
+    const double lo = (std::min)((std::min)((std::min)(a, b), (std::min)(c, d)), e);
+    const double hi = (std::max)((std::max)((std::max)(a, b), (std::max)(c, d)), e);
+    return lo >= 0x1p-200 && hi <= 0x1p+200;
+  }
+};
+
+/// Semi-static stage of `delaunay_sign()`: the certain sign, or
+/// indeterminate.
+inline Uncertain<CGAL::Sign> delaunay_sign_semi_static(double l_ij, double l_jk, double l_ki,
+                                                       double l_il, double l_lj) {
+  if (!Semi_static_bound::in_range(l_ij, l_jk, l_ki, l_il, l_lj))
+    return Uncertain<CGAL::Sign>::indeterminate();
+  const double L = l_ij * l_ij;
+  const double sk = l_ki * l_ki + l_jk * l_jk, sl = l_il * l_il + l_lj * l_lj;
+  const double pk = l_il * l_lj, pl = l_ki * l_jk;
+  const double P = (sk - L) * pk + (sl - L) * pl;
+  const double bound = Semi_static_bound::relative * ((sk + L) * pk + (sl + L) * pl);
+  if (P > bound) return CGAL::POSITIVE;
+  if (P < -bound) return CGAL::NEGATIVE;
+  return Uncertain<CGAL::Sign>::indeterminate();
+}
+
+/// Semi-static stage of `is_strictly_convex_diamond()` (both triangles
+/// valid): certain when both cosine sums are certainly positive or one is
+/// certainly negative.
+inline Uncertain<bool> convex_at_i_and_j_semi_static(double l_ij, double l_jk, double l_ki,
+                                                     double l_il, double l_lj) {
+  if (!Semi_static_bound::in_range(l_ij, l_jk, l_ki, l_il, l_lj))
+    return Uncertain<bool>::indeterminate();
+  const double L = l_ij * l_ij;
+  const double Pk = (l_ki - l_jk) * (l_ki + l_jk);
+  const double Pl = (l_il - l_lj) * (l_il + l_lj);
+  const double at_i = (L + Pk) * l_il + (L + Pl) * l_ki;
+  const double at_j = (L - Pk) * l_lj + (L - Pl) * l_jk;
+  const double mk = L + std::abs(Pk), ml = L + std::abs(Pl);
+  const double bound_i = Semi_static_bound::relative * (mk * l_il + ml * l_ki);
+  const double bound_j = Semi_static_bound::relative * (mk * l_lj + ml * l_jk);
+  if (at_i < -bound_i || at_j < -bound_j) return false;
+  if (at_i > bound_i && at_j > bound_j) return true;
+  return Uncertain<bool>::indeterminate();
+}
+
 /// Interval stage of `is_strictly_convex_diamond()` (both triangles already
 /// known to be valid); indeterminate when the exact stage is needed.
 inline Uncertain<bool> convex_at_i_and_j_filter(double l_ij, double l_jk, double l_ki, double l_il,
@@ -163,8 +236,12 @@ inline CGAL::Sign delaunay_sign_exact(double l_ij, double l_jk, double l_ki, dou
 /// (assumes the default round-to-nearest mode); never fails on any input
 /// (NaN, infinities, negative values give `false`).
 inline bool is_valid_triangle(double a, double b, double c) {
-  if (!(a > 0 && b > 0 && c > 0)) return false; // also rejects NaN
-  if (!(std::isfinite(a) && std::isfinite(b) && std::isfinite(c))) return false;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  // positive and finite; NaN fails every comparison (`&`: no branch per test)
+  if (!((a > 0) & (b > 0) & (c > 0) & (a < inf) & (b < inf) & (c < inf))) return false;
+  // a < fl(b + c) implies a < b + c (see `internal::less_than_sum()`): the
+  // common case needs the three rounded sums only
+  if ((a < b + c) & (b < c + a) & (c < a + b)) return true;
   return internal::less_than_sum(a, b, c) && internal::less_than_sum(b, c, a) &&
          internal::less_than_sum(c, a, b);
 }
@@ -178,6 +255,8 @@ inline bool is_valid_triangle(double a, double b, double c) {
 inline bool is_strictly_convex_diamond(double l_ij, double l_jk, double l_ki, double l_il,
                                        double l_lj) {
   if (!is_valid_triangle(l_ij, l_jk, l_ki) || !is_valid_triangle(l_ij, l_lj, l_il)) return false;
+  const Uncertain<bool> s = internal::convex_at_i_and_j_semi_static(l_ij, l_jk, l_ki, l_il, l_lj);
+  if (is_certain(s)) return get_certain(s);
   const Uncertain<bool> r = internal::convex_at_i_and_j_filter(l_ij, l_jk, l_ki, l_il, l_lj);
   if (is_certain(r)) return get_certain(r);
   return internal::convex_at_i_and_j_exact(l_ij, l_jk, l_ki, l_il, l_lj);
@@ -196,6 +275,8 @@ inline bool is_strictly_convex_diamond(double l_ij, double l_jk, double l_ki, do
 inline CGAL::Sign delaunay_sign(double l_ij, double l_jk, double l_ki, double l_il, double l_lj) {
   if (!is_valid_triangle(l_ij, l_jk, l_ki) || !is_valid_triangle(l_ij, l_lj, l_il))
     return CGAL::ZERO;
+  const Uncertain<CGAL::Sign> s = internal::delaunay_sign_semi_static(l_ij, l_jk, l_ki, l_il, l_lj);
+  if (is_certain(s)) return get_certain(s);
   const Uncertain<CGAL::Sign> r = internal::delaunay_sign_filter(l_ij, l_jk, l_ki, l_il, l_lj);
   if (is_certain(r)) return get_certain(r);
   return internal::delaunay_sign_exact(l_ij, l_jk, l_ki, l_il, l_lj);

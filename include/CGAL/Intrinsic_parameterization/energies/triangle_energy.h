@@ -2,9 +2,10 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
 // Per-triangle evaluation of any DistortionEnergy from the triangle's three
-// intrinsic edge lengths and its three UVs: the surface frame and the linear
-// map from UVs to the Jacobian are precomputed once per triangle
-// (Rest_triangle, valid until the triangle is flipped away), then value,
+// intrinsic edge lengths and its three UVs: the area and the inverse surface
+// frame are precomputed once per triangle (Rest_triangle, valid until the
+// triangle is flipped away; the linear map from UVs to the Jacobian derives
+// from the frame), then value,
 // gradient and (projected) Hessian with respect to the six UV coordinates are
 // a few small fixed-size products. Used by the position optimizers, by the
 // flip pass (Eq. 8 compares the energies of two old and two new triangles)
@@ -28,18 +29,19 @@ namespace Intrinsic_parameterization {
 
 /// \ingroup PkgIntrinsicParameterizationEnergies
 /// What a triangle's energy needs from its geometry, precomputed from its
-/// three edge lengths: surface area, inverse frame X^-1 and the constant
-/// 4x6 matrix `dJ_du` with vec(J) = dJ_du · (u_i, u_j, u_k).
+/// three edge lengths: surface area and inverse frame X^-1. The constant 4x6
+/// matrix with vec(J) = dJ_du · (u_i, u_j, u_k) is derived from X^-1 on
+/// demand (`dJ_du()`), so that the per-face data of the optimizers stays
+/// small (48 bytes).
 ///
 /// A degenerate triangle (zero area by the stable Heron formula: collinear,
 /// violating the triangle inequality, a zero or non-finite length) has
-/// `area == 0` and zero `X_inv`/`dJ_du`; it contributes 0 to every energy,
+/// `area == 0` and zero `X_inv`/`dJ_du()`; it contributes 0 to every energy,
 /// barrier ones included, with zero gradient and Hessian (as `uv_energy.py`,
 /// which skips such triangles).
 struct Rest_triangle {
-  double area = 0;                                 ///< surface area
   Eigen::Matrix2d X_inv = Eigen::Matrix2d::Zero(); ///< inverse surface frame
-  Eigen::Matrix<double, 4, 6> dJ_du = Eigen::Matrix<double, 4, 6>::Zero(); ///< dvec(J)/du
+  double area = 0;                                 ///< surface area
 
   /// A degenerate triangle.
   Rest_triangle() = default;
@@ -55,14 +57,21 @@ struct Rest_triangle {
     if (!Xi.allFinite()) return;
     area = a;
     X_inv = Xi;
-    // J(r, c) = sum_m U(r, m) X_inv(m, c), U(r, 0) = u_j[r] - u_i[r], U(r, 1) = u_k[r] - u_i[r]
+  }
+
+  /// dvec(J)/du, the 4x6 matrix with vec(J) = dJ_du · (u_i, u_j, u_k):
+  /// J(r, c) = sum_m U(r, m) X_inv(m, c) with U(r, 0) = u_j[r] - u_i[r],
+  /// U(r, 1) = u_k[r] - u_i[r]. Zero for a degenerate triangle.
+  Eigen::Matrix<double, 4, 6> dJ_du() const {
+    Eigen::Matrix<double, 4, 6> D = Eigen::Matrix<double, 4, 6>::Zero();
     for (int c = 0; c < 2; ++c)
       for (int r = 0; r < 2; ++r) {
         const int row = r + 2 * c;
-        dJ_du(row, r) = -(Xi(0, c) + Xi(1, c));
-        dJ_du(row, 2 + r) = Xi(0, c);
-        dJ_du(row, 4 + r) = Xi(1, c);
+        D(row, r) = -(X_inv(0, c) + X_inv(1, c));
+        D(row, 2 + r) = X_inv(0, c);
+        D(row, 4 + r) = X_inv(1, c);
       }
+    return D;
   }
 
   /// Whether the triangle has zero area (and contributes nothing).
@@ -114,7 +123,7 @@ double triangle_energy(const DistortionEnergy& energy, double l_ij, double l_jk,
 
 /// \ingroup PkgIntrinsicParameterizationEnergies
 /// Gradient of `triangle_energy()` with respect to (u_i, u_j, u_k):
-/// area · dJ_du^T vec(dD/dJ). Zero for a degenerate `t`, where the density
+/// area · dJ_du()^T vec(dD/dJ). Zero for a degenerate `t`, where the density
 /// is infinite (barrier) and where the evaluation overflows.
 template <class DistortionEnergy>
 Eigen::Matrix<double, 6, 1>
@@ -124,13 +133,13 @@ triangle_energy_gradient(const DistortionEnergy& energy, const Rest_triangle& t,
   if (t.is_degenerate()) return Eigen::Matrix<double, 6, 1>::Zero();
   const Eigen::Matrix2d G = energy.density_gradient(triangle_jacobian(t, ui, uj, uk));
   const Eigen::Matrix<double, 6, 1> g =
-      t.area * (t.dJ_du.transpose() * Eigen::Map<const Eigen::Vector4d>(G.data()));
+      t.area * (t.dJ_du().transpose() * Eigen::Map<const Eigen::Vector4d>(G.data()));
   return g.allFinite() ? g : Eigen::Matrix<double, 6, 1>::Zero();
 }
 
 /// \ingroup PkgIntrinsicParameterizationEnergies
 /// Hessian of `triangle_energy()` with respect to (u_i, u_j, u_k):
-/// area · dJ_du^T H dJ_du with H = `energy.density_hessian(J,
+/// area · dJ_du()^T H dJ_du() with H = `energy.density_hessian(J,
 /// project_to_psd)`. With `project_to_psd` (default) it is positive
 /// semi-definite, as needed by a Newton solver. Zero for a degenerate `t`,
 /// where the density is infinite (barrier) and where the evaluation
@@ -143,7 +152,8 @@ triangle_energy_hessian(const DistortionEnergy& energy, const Rest_triangle& t,
   if (t.is_degenerate()) return Eigen::Matrix<double, 6, 6>::Zero();
   const Eigen::Matrix4d H =
       energy.density_hessian(triangle_jacobian(t, ui, uj, uk), project_to_psd);
-  const Eigen::Matrix<double, 6, 6> K = t.area * (t.dJ_du.transpose() * H * t.dJ_du);
+  const Eigen::Matrix<double, 4, 6> D = t.dJ_du();
+  const Eigen::Matrix<double, 6, 6> K = t.area * (D.transpose() * H * D);
   return K.allFinite() ? K : Eigen::Matrix<double, 6, 6>::Zero();
 }
 

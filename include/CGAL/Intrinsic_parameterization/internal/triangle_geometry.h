@@ -66,26 +66,28 @@ inline double angle_opposite(double a, double b, double c) {
 /// triangles are laid out on either side of ij and |kl| is measured. The
 /// layout is evaluated in extended precision (`long double`) and rounded once,
 /// so that flipping an edge and flipping it back restores its length to a few
-/// ulps on well-conditioned diamonds.
+/// ulps on well-conditioned diamonds. The coordinates are kept multiplied by
+/// 2·|ij| (x from the law of cosines, y = 4·area by Heron), so that the only
+/// division is the final one.
 inline double flipped_diagonal_length(double l_ij, double l_jk, double l_ki, double l_il,
                                       double l_lj) {
   typedef long double R;
   const R e = l_ij, a = l_ki, b = l_jk, c = l_il, d = l_lj;
-  // x coordinates of k and l along ij (i at the origin), and their heights
-  const R xk = ((e - b) * (e + b) + a * a) / (2 * e);
-  const R xl = ((e - d) * (e + d) + c * c) / (2 * e);
-  auto height = [e](R p, R q) { // height over ij of the triangle with sides e, p, q
+  // 2e times the x coordinates of k and l along ij (i at the origin)
+  const R xk = (e - b) * (e + b) + a * a;
+  const R xl = (e - d) * (e + d) + c * c;
+  auto four_area = [e](R p, R q) { // 4·area of the triangle with sides e, p, q (2e·height)
     R s[3] = {e, p, q};
     if (s[0] < s[1]) std::swap(s[0], s[1]);
     if (s[1] < s[2]) std::swap(s[1], s[2]);
     if (s[0] < s[1]) std::swap(s[0], s[1]);
     const R h = (s[0] + (s[1] + s[2])) * (s[2] - (s[0] - s[1])) * (s[2] + (s[0] - s[1])) *
                 (s[0] + (s[1] - s[2]));
-    return h > 0 ? std::sqrt(h) / (2 * e) : R(0);
+    return h > 0 ? std::sqrt(h) : R(0);
   };
   const R dx = xk - xl;
-  const R dy = height(a, b) + height(c, d);
-  return static_cast<double>(std::sqrt(dx * dx + dy * dy));
+  const R dy = four_area(a, b) + four_area(c, d);
+  return static_cast<double>(std::sqrt(dx * dx + dy * dy) / (2 * e));
 }
 
 } // namespace internal
