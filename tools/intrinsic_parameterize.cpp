@@ -72,7 +72,7 @@ struct Cli_options {
   IP::Initial_triangulation init = IP::Initial_triangulation::Input;
   IP::Flip_order order = IP::Flip_order::Queue;
   unsigned seed = 0;
-  std::size_t flip_every = 0;
+  std::size_t flip_every = IP::Alternation_options::automatic_flip_every;
   long warm_flip_every = -1; // -1: the library's default
   std::size_t max_outer = IP::Alternation_options().max_outer;
   bool compare_baseline = false;
@@ -164,13 +164,14 @@ po::options_description visible_options() {
      "order of each flip pass (default: queue)")
     ("seed", po::value<std::string>()->value_name("N"), "seed of --order random (default: 0)")
     ("flip-every", po::value<std::string>()->value_name("K"),
-     "flip after every K optimizer iterations instead of at convergence (default: 0 = at "
-     "convergence)")
+     "flip after every K optimizer iterations instead of at convergence (0 = at convergence, "
+     "the paper's Algorithm 1; default: 3 for symmetric-dirichlet, 10 for arap, 0 for "
+     "harmonic and conformal)")
     ("warm-flip-every", po::value<std::string>()->value_name("K"),
      "after the first converged position step, re-optimize K iterations between flip passes "
      "(0 = to convergence, the paper's Algorithm 1)")
     ("max-outer", po::value<std::string>()->value_name("N"),
-     "cap on outer iterations (default: 100)")
+     "cap on outer iterations (default: 100, or 100 + 1000/K with --flip-every K)")
     ("compare-baseline",
      "also run the positions-only baseline on the input triangulation and report relative "
      "energy and time")
@@ -390,9 +391,11 @@ std::string stats_json(const Run_context& ctx, const IP::Parameterization_option
   j.member("flip_order", order_name(opt.alternation.flip.order));
   j.member("seed", opt.alternation.flip.seed);
   j.member("tau", opt.alternation.flip.tau);
-  j.member("flip_every", opt.alternation.flip_every);
+  const std::size_t flip_every =
+      IP::resolved_flip_every(opt.alternation, Energy::default_optimizer);
+  j.member("flip_every", flip_every);
   j.member("warm_flip_every", opt.alternation.warm_flip_every);
-  j.member("max_outer", opt.alternation.max_outer);
+  j.member("max_outer", IP::resolved_max_outer(opt.alternation, flip_every));
   j.member("max_iterations", opt.optimizer.max_iterations);
   j.member("tolerance", opt.optimizer.relative_energy_tolerance);
   j.member("allow_degenerate", cli.allow_degenerate);

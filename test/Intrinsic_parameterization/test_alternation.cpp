@@ -13,11 +13,13 @@
 #include <CGAL/Intrinsic_parameterization/energies/Harmonic_energy.h>
 #include <CGAL/Intrinsic_parameterization/energies/Symmetric_Dirichlet_energy.h>
 #include <CGAL/Intrinsic_parameterization/flip_pass.h>
+#include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_workspace.h>
 #include <CGAL/Intrinsic_parameterization/parameterize.h>
 
 #include "test_support.h"
 
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -208,6 +210,46 @@ BOOST_AUTO_TEST_CASE(flip_every_k_iterations) {
   BOOST_TEST(r.inverted_triangles == 0u);
   BOOST_TEST(r.alternation.iterations.back().positions_converged);
 }
+
+// An Optimizer_workspace shared by the position steps (as parameterize()
+// does) reuses the analysis on an unchanged triangulation, keeps the
+// ordering (or recomputes it when the fill grows) after flips, and ARAP's
+// factorization when nothing changed; the results agree with fresh calls.
+template <class Energy>
+void check_workspace_reuse() {
+  const Mesh mesh = ip_test::load(ip_test::repo_mesh("optcuts_cat"));
+  Tr tr(mesh);
+  IP::UV_map uv;
+  auto ws = std::make_shared<IP::Optimizer_workspace>();
+  IP::Optimizer_options with_ws;
+  with_ws.set_workspace(ws);
+  BOOST_TEST_REQUIRE(IP::optimize_positions(Energy(), tr, uv, with_ws).ok());
+  BOOST_TEST(ws->statistics().analyses == 1u);
+  const IP::Flip_pass_statistics fp = IP::flip_pass(tr, uv, Energy());
+  BOOST_TEST_REQUIRE(fp.flips > 0u);
+  IP::Optimizer_options fresh;
+  fresh.set_max_iterations(3);
+  with_ws.set_max_iterations(3);
+  for (int call = 0; call < 2; ++call) { // after the flips, then on the same triangulation
+    IP::UV_map a = uv, b = uv;
+    const IP::Optimizer_result ra = IP::optimize_positions(Energy(), tr, a, fresh);
+    const IP::Optimizer_result rb = IP::optimize_positions(Energy(), tr, b, with_ws);
+    BOOST_TEST_REQUIRE(ra.ok());
+    BOOST_TEST_REQUIRE(rb.ok());
+    BOOST_TEST(std::abs(ra.energy - rb.energy) <= 1e-9 * std::abs(ra.energy),
+               Energy::name() << " call " << call << ": " << ra.energy << " vs " << rb.energy);
+    BOOST_TEST(ra.iterations == rb.iterations);
+  }
+  const IP::Workspace_statistics& st = ws->statistics();
+  BOOST_TEST(st.analyses + st.reordered_analyses == 2u);
+  BOOST_TEST(st.reused_analyses == 1u);
+  if (Energy::default_optimizer == IP::Optimizer_kind::Local_global)
+    BOOST_TEST(st.reused_factorizations == 1u);
+}
+BOOST_AUTO_TEST_CASE(workspace_reuse_symmetric_dirichlet) {
+  check_workspace_reuse<IP::Symmetric_Dirichlet_energy>();
+}
+BOOST_AUTO_TEST_CASE(workspace_reuse_arap) { check_workspace_reuse<IP::ARAP_energy>(); }
 
 // After the alternating minimization, for each energy: the common subdivision
 // (from the normal coordinates that followed every flip) reproduces the

@@ -12,6 +12,7 @@
 #define CGAL_INTRINSIC_PARAMETERIZATION_ALTERNATING_MINIMIZATION_H
 
 #include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
+#include <CGAL/Intrinsic_parameterization/energies/Optimizer_kind.h>
 #include <CGAL/Intrinsic_parameterization/flip_pass.h>
 #include <CGAL/Intrinsic_parameterization/planar_intrinsic_Delaunay.h>
 
@@ -48,8 +49,11 @@ struct Alternation_options {
   Initial_triangulation initial = Initial_triangulation::Input;
   Flip_pass_options flip;                    ///< order, seed, tau of each flip pass
   /// 0: optimize positions to convergence before each flip pass (Algorithm 1).
-  /// K > 0: flip every K inner iterations of an iterative optimizer.
-  std::size_t flip_every = 0;
+  /// K > 0: flip every K inner iterations of an iterative optimizer, from
+  /// the first one on, until a converged position step is followed by a
+  /// pass without flips. `automatic_flip_every` (default):
+  /// `default_flip_every()` of the energy's optimizer.
+  std::size_t flip_every = automatic_flip_every;
   /// With `flip_every == 0`: the inner-iteration budget of the position steps
   /// *after* the first one (which always runs to convergence). 0 is the
   /// paper's Algorithm 1 (every re-optimization converges before the next
@@ -66,8 +70,48 @@ struct Alternation_options {
   double relative_outer_tolerance = 1e-9;
   /// Cap on outer iterations (reported when hit); with an inner budget the
   /// cap also bounds the total inner iterations by `max_outer` × budget.
-  std::size_t max_outer = 100;
+  /// 0 (default): 100 for Algorithm 1, 100 + 1000 / K when flipping every K
+  /// inner iterations (room for the optimizers' default cap of 1000
+  /// iterations).
+  std::size_t max_outer = 0;
+
+  static constexpr std::size_t automatic_flip_every = static_cast<std::size_t>(-1);
 };
+
+/// The flip schedule `Alternation_options::automatic_flip_every` stands
+/// for, by the optimizer of the energy: flips every 3 projected Newton
+/// iterations and every 10 ARAP local/global iterations, Algorithm 1 as
+/// written (flips after convergence) for the direct solvers. Measured
+/// (bench_alternation): flipping during the first optimization lets it
+/// converge once to a triangulation at least as good as the one Algorithm 1
+/// reaches after several re-convergences (on optcuts_bunny_f10000, symmetric
+/// Dirichlet: 26 Newton iterations instead of 86 for Algorithm 1 and 42 for
+/// positions only, relative energy 0.98951 instead of 0.98974). ARAP
+/// iterations are cheap next to a flip pass, hence the larger K.
+inline std::size_t default_flip_every(Optimizer_kind kind) {
+  switch (kind) {
+  case Optimizer_kind::Newton:
+    return 3;
+  case Optimizer_kind::Local_global:
+    return 10;
+  default:
+    return 0;
+  }
+}
+
+/// `options.flip_every`, with `automatic_flip_every` resolved for `kind`.
+inline std::size_t resolved_flip_every(const Alternation_options& options, Optimizer_kind kind) {
+  return options.flip_every == Alternation_options::automatic_flip_every
+             ? default_flip_every(kind)
+             : options.flip_every;
+}
+
+/// `options.max_outer`, with 0 resolved for the flip schedule `flip_every`.
+inline std::size_t resolved_max_outer(const Alternation_options& options,
+                                      std::size_t flip_every) {
+  if (options.max_outer > 0) return options.max_outer;
+  return flip_every > 0 ? 100 + 1000 / flip_every : 100;
+}
 
 /// One outer iteration: a position step followed by a flip pass.
 struct Outer_iteration_record {
@@ -113,6 +157,8 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
     return std::chrono::duration<double>(Clock::now() - t).count();
   };
   const auto t_start = Clock::now();
+  const std::size_t flip_every = resolved_flip_every(options, Energy::default_optimizer);
+  const std::size_t max_outer = resolved_max_outer(options, flip_every);
   Alternation_result res;
   if (options.initial == Initial_triangulation::Delaunay) {
     const auto t = Clock::now();
@@ -121,7 +167,7 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
   }
   for (std::size_t outer = 0;; ++outer) {
     const std::size_t budget =
-        options.flip_every > 0 ? options.flip_every : (outer == 0 ? 0 : options.warm_flip_every);
+        flip_every > 0 ? flip_every : (outer == 0 ? 0 : options.warm_flip_every);
     Outer_iteration_record rec;
     auto t = Clock::now();
     const Position_step_result p = position_step(tr, uv, budget);
@@ -158,7 +204,7 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
     // Done when positions converged and no flip was made (with a budget, an
     // unconverged position step continues even without flips).
     if (!flipped && (p.converged || p.hit_cap || budget == 0)) break;
-    if (outer + 1 >= options.max_outer) {
+    if (outer + 1 >= max_outer) {
       res.hit_max_outer = true;
       if (flipped) {
         const Position_step_result last = position_step(tr, uv, std::size_t(0));

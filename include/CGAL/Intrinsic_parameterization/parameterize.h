@@ -14,6 +14,7 @@
 
 #include <CGAL/Intrinsic_parameterization/Alternating_minimization.h>
 #include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
+#include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_workspace.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/optimize_positions.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/uv_map.h>
 #include <CGAL/Intrinsic_parameterization/validate_mesh.h>
@@ -142,6 +143,8 @@ parameterize(Intrinsic_triangulation<GeomTraits>& tr, const DistortionEnergy& en
     alt.flip.delaunay_prefilter = true;
 
   Optimizer_options opt = options.optimizer;
+  // the position steps share their symbolic analyses, orderings and factorizations
+  if (!opt.workspace) opt.workspace = std::make_shared<Optimizer_workspace>();
   // Conformal: keep the pins where the solver puts them during the
   // alternation, so that the raw energy is comparable (monotone) across
   // outer iterations; the reported energy is scale invariant anyway.

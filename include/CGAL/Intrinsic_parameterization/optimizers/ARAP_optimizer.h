@@ -24,6 +24,7 @@
 #include <CGAL/Intrinsic_parameterization/optimizers/Conformal_optimizer.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Newton_optimizer.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_options.h>
+#include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_workspace.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/linear_solver.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/optimizer_common.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/sparse_assembly.h>
@@ -51,7 +52,8 @@ namespace Intrinsic_parameterization {
 /// - local step: R_t = `ARAP_energy::closest_rotation(J_t)`;
 /// - global step: L u = b(R) for both coordinates, L the intrinsic cotan
 ///   Laplacian with the smallest-index vertex that touches a nondegenerate
-///   triangle pinned at its current UV; L is factorized once per call;
+///   triangle pinned at its current UV; L is factorized once per call, or
+///   not at all when `options.workspace` holds it for the same triangulation;
 /// - acceleration: with `options.arap_anderson_depth` > 0, Anderson
 ///   acceleration of the local/global fixed-point map, an accelerated iterate
 ///   being kept only if its energy is below that of the plain step;
@@ -116,8 +118,20 @@ Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map
       free_vertex.push_back(v);
     }
   const int nf = static_cast<int>(free_vertex.size());
-  internal::Face_matrix_assembler<1> L;
-  L.initialize(faces, free_index, nf);
+  Optimizer_workspace local_workspace;
+  Optimizer_workspace& ws = options.workspace ? *options.workspace : local_workspace;
+  if (!ws.laplacian.prepare(faces, free_index, nf, options.linear_solver, false,
+                            ws.mutable_statistics())) {
+    internal::fail(r, Optimizer_status::SOLVER_FAILED,
+                   "symbolic analysis of the cotan Laplacian failed");
+    r.seconds = timer.seconds();
+    return r;
+  }
+  internal::Face_matrix_assembler<1>& L = ws.laplacian.matrix();
+  Sparse_spd_solver& solver = ws.laplacian.solver();
+  // same faces as the last call in this workspace: its factorization holds
+  const bool refactorize = !(ws.laplacian.same_values() && solver.is_factorized());
+  if (refactorize) L.set_zero();
   std::vector<Eigen::Matrix<double, 3, 2>> B(faces.size());
   Eigen::MatrixXd rhs_pin = Eigen::MatrixXd::Zero(nf, 2);
   for (std::size_t fi = 0; fi < faces.size(); ++fi) {
@@ -125,7 +139,7 @@ Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map
     B[fi] = f.rest.is_degenerate() ? Eigen::Matrix<double, 3, 2>::Zero()
                                    : internal::scalar_gradient_operator(f.rest);
     const Eigen::Matrix3d K = internal::cotan_stiffness(f.rest);
-    L.add(fi, K);
+    if (refactorize) L.add(fi, K);
     for (int a = 0; a < 3; ++a) {
       const int ra = free_index[f.v[a]];
       if (ra < 0) continue;
@@ -133,20 +147,25 @@ Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map
         if (free_index[f.v[b]] < 0) rhs_pin.row(ra) -= K(a, b) * uv[f.v[b]].transpose();
     }
   }
-  const int bad = internal::first_unconstrained_row(L);
-  if (bad >= 0) {
-    internal::fail(r, Optimizer_status::UNCONSTRAINED_VERTEX,
-                   "vertex " + std::to_string(free_vertex[bad]));
-    r.seconds = timer.seconds();
-    return r;
-  }
-  Sparse_spd_solver solver(options.linear_solver);
-  if (!solver.compute(L.matrix())) {
-    internal::fail(r, Optimizer_status::SOLVER_FAILED,
-                   std::string(linear_solver_name(solver.kind())) +
-                       " factorization of the cotan Laplacian failed");
-    r.seconds = timer.seconds();
-    return r;
+  if (refactorize) {
+    const int bad = internal::first_unconstrained_row(L);
+    if (bad >= 0) {
+      ws.laplacian.invalidate_values();
+      internal::fail(r, Optimizer_status::UNCONSTRAINED_VERTEX,
+                     "vertex " + std::to_string(free_vertex[bad]));
+      r.seconds = timer.seconds();
+      return r;
+    }
+    if (!solver.factorize(L.matrix())) {
+      ws.laplacian.invalidate_values();
+      internal::fail(r, Optimizer_status::SOLVER_FAILED,
+                     std::string(linear_solver_name(solver.kind())) +
+                         " factorization of the cotan Laplacian failed");
+      r.seconds = timer.seconds();
+      return r;
+    }
+  } else {
+    ++ws.mutable_statistics().reused_factorizations;
   }
   double E = internal::raw_energy(energy, faces, uv);
   const double floor = 1e-12 * internal::surface_area(faces);

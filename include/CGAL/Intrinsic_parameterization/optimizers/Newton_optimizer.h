@@ -20,6 +20,7 @@
 #include <CGAL/Intrinsic_parameterization/energies/Symmetric_Dirichlet_energy.h>
 #include <CGAL/Intrinsic_parameterization/energies/triangle_energy.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_options.h>
+#include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_workspace.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Tutte_embedding.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/linear_solver.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/optimizer_common.h>
@@ -120,7 +121,9 @@ bool tutte_start(const Intrinsic_triangulation<GT>& tr, const std::vector<Face_d
 ///   `options.newton_regularization` · max(H_ii, 1e-6 · trace(H)/dim) on the
 ///   diagonal (the translations, and rotations where twist modes are clamped,
 ///   are in the null space of H; a scale-free Levenberg–Marquardt-like term);
-///   the sparsity pattern is analysed once per call; once a full step
+///   the sparsity pattern is analysed once per call (or kept in
+///   `options.workspace`, see `Optimizer_workspace`); once a full (or
+///   extrapolated) step
 ///   predicts a relative decrease below 1e-3, the next iteration first tries
 ///   the unprojected Hessian (`options.newton_exact_hessian_near_convergence`),
 ///   which is kept if it is positive definite and gives a descent direction;
@@ -171,9 +174,16 @@ Optimizer_result minimize_projected_newton(const DistortionEnergy& energy,
   const int n2 = static_cast<int>(2 * n);
   std::vector<int> free_index(n2);
   std::iota(free_index.begin(), free_index.end(), 0);
-  internal::Face_matrix_assembler<2> H;
-  H.initialize(faces, free_index, n2);
-  Sparse_spd_solver solver(options.linear_solver, true);
+  Optimizer_workspace local_workspace;
+  Optimizer_workspace& ws = options.workspace ? *options.workspace : local_workspace;
+  if (!ws.newton.prepare(faces, free_index, n2, options.linear_solver, true,
+                         ws.mutable_statistics())) {
+    internal::fail(r, Optimizer_status::SOLVER_FAILED, "symbolic analysis of the Hessian failed");
+    r.seconds = timer.seconds();
+    return r;
+  }
+  internal::Face_matrix_assembler<2>& H = ws.newton.matrix();
+  Sparse_spd_solver& solver = ws.newton.solver();
   Eigen::MatrixXd g(n2, 1), d;
   std::vector<double> diag;
   UV_map trial(n), extra(n);
@@ -207,8 +217,7 @@ Optimizer_result minimize_projected_newton(const DistortionEnergy& energy,
         1e-6 * std::max(std::abs(H.trace()) / n2, std::numeric_limits<double>::min());
     mu = options.newton_regularization;
     H.set_regularized_diagonal(diag, mu, diag_floor);
-    bool factored = (solver.is_analyzed() || solver.analyze_pattern(H.matrix())) &&
-                    solver.factorize(H.matrix());
+    bool factored = solver.factorize(H.matrix());
     for (int retry = 0; retry < max_retries && !factored; ++retry) {
       mu = std::max(100 * mu, 1e-12);
       H.set_regularized_diagonal(diag, mu, diag_floor);
@@ -218,7 +227,8 @@ Optimizer_result minimize_projected_newton(const DistortionEnergy& energy,
     t_factor += timer.seconds() - t1;
     return ok;
   };
-  bool try_exact = false;
+  // a warm start in the same workspace continues where the last call was
+  bool try_exact = warm && ws.newton_near_convergence;
   for (int it = 0; it < options.max_iterations && !stopped; ++it) {
     // Near convergence the unprojected Hessian (positive definite at a strict
     // minimum) restores quadratic convergence where clamped eigenvalues of
@@ -281,7 +291,7 @@ Optimizer_result minimize_projected_newton(const DistortionEnergy& energy,
       break;
     }
     try_exact =
-        options.newton_exact_hessian_near_convergence && t == 1.0 && -0.5 * gd <= 1e-3 * scale;
+        options.newton_exact_hessian_near_convergence && t >= 1.0 && -0.5 * gd <= 1e-3 * scale;
     uv.swap(trial);
     const double decrease = E - E_trial;
     E = E_trial;
@@ -295,6 +305,7 @@ Optimizer_result minimize_projected_newton(const DistortionEnergy& energy,
     if (decrease <= options.relative_energy_tolerance * std::max(std::abs(E), tiny))
       r.converged = stopped = true;
   }
+  ws.newton_near_convergence = try_exact;
   if (r.ok() && !stopped) r.hit_iteration_cap = true;
   if (r.ok()) internal::finish_result(energy, tr, faces, uv, timer, r);
   r.seconds = timer.seconds();

@@ -19,8 +19,10 @@
 #include <cstddef>
 #include <iosfwd>
 #include <limits>
+#include <memory>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -94,6 +96,8 @@ enum class Linear_solver {
   Cholmod_supernodal     ///< CHOLMOD's supernodal LLᵀ (needs it; pays off with a fast BLAS)
 };
 
+class Optimizer_workspace;
+
 /// \ingroup PkgIntrinsicParameterizationOptimizers
 /// Options of the position optimizers. Every field has a documented
 /// default; the fluent setters return `*this`:
@@ -154,7 +158,7 @@ struct Optimizer_options {
   /// the rotation) null space; the regularization is increased 100-fold, up
   /// to five times, if the factorization still fails.
   double newton_regularization = 1e-9;
-  /// Projected Newton: near convergence (a full step predicting a relative
+  /// Projected Newton: near convergence (a full or extrapolated step predicting a relative
   /// decrease below 1e-3), try the unprojected Hessian first and keep it
   /// when it is positive definite and gives a descent direction. Clamping
   /// the per-triangle eigenvalues makes projected Newton converge only
@@ -173,6 +177,10 @@ struct Optimizer_options {
   /// ARAP: depth (number of previous iterates) of the Anderson acceleration
   /// of the local/global iterations; 0 gives plain local/global.
   int arap_anderson_depth = 5;
+  /// Projected Newton and ARAP: work kept between calls that share this
+  /// workspace (see `Optimizer_workspace`, which must be included to create
+  /// one); null (default): every call starts from scratch.
+  std::shared_ptr<Optimizer_workspace> workspace;
 
   Optimizer_options& set_max_iterations(int n) {
     max_iterations = n;
@@ -234,6 +242,10 @@ struct Optimizer_options {
   }
   Optimizer_options& set_arap_anderson_depth(int m) {
     arap_anderson_depth = m;
+    return *this;
+  }
+  Optimizer_options& set_workspace(std::shared_ptr<Optimizer_workspace> w) {
+    workspace = std::move(w);
     return *this;
   }
   Optimizer_options& set_newton_exact_hessian_near_convergence(bool b) {

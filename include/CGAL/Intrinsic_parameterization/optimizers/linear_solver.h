@@ -34,6 +34,7 @@
 #include <cmath>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace CGAL {
 namespace Intrinsic_parameterization {
@@ -46,10 +47,49 @@ typedef CGAL::Eigen_sparse_matrix<double>::EigenType Sparse_matrix;
 /// Solver traits of Eigen's simplicial LDLT (always available).
 typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Sparse_matrix>> Eigen_LDLT_solver_traits;
 #ifdef CGAL_IP_HAVE_CHOLMOD
+namespace internal {
+/// Eigen's CHOLMOD Cholesky factorization that can also hand out the
+/// fill-reducing permutation of its symbolic analysis and analyse another
+/// pattern of the same size with a given permutation. A few intrinsic flips
+/// change a few entries of the pattern, so the old ordering stays a good
+/// one, and reusing it skips the ordering step, which dominates the
+/// analysis (nested dissection costs several numeric factorizations).
+class Cholmod_reordering_decomposition : public Eigen::CholmodDecomposition<Sparse_matrix> {
+ public:
+  /// The permutation of the last analysis (empty if there is none).
+  std::vector<int> permutation() const {
+    if (!m_cholmodFactor || !m_cholmodFactor->Perm) return {};
+    const int* p = static_cast<const int*>(m_cholmodFactor->Perm);
+    return std::vector<int>(p, p + m_cholmodFactor->n);
+  }
+  /// `analyzePattern(A)` with the ordering `perm` (a permutation of the
+  /// rows of `A`) instead of a computed one.
+  void analyze_with_permutation(const Sparse_matrix& A, std::vector<int>& perm) {
+    cholmod_common& c = cholmod();
+    if (m_cholmodFactor) {
+      cholmod_free_factor(&m_cholmodFactor, &c);
+      m_cholmodFactor = nullptr;
+    }
+    const int nmethods = c.nmethods, ordering = c.method[0].ordering;
+    c.nmethods = 1;
+    c.method[0].ordering = CHOLMOD_GIVEN;
+    cholmod_sparse a = Eigen::viewAsCholmod(A.selfadjointView<Eigen::Lower>());
+    m_cholmodFactor = cholmod_analyze_p(&a, perm.data(), nullptr, 0, &c);
+    c.nmethods = nmethods;
+    c.method[0].ordering = ordering;
+    m_isInitialized = true;
+    m_info = m_cholmodFactor ? Eigen::Success : Eigen::NumericalIssue;
+    m_analysisIsOk = m_cholmodFactor != nullptr;
+    m_factorizationIsOk = false;
+  }
+};
+} // namespace internal
+
 /// Solver traits of CHOLMOD's Cholesky factorization (with
 /// `CGAL_IP_HAVE_CHOLMOD`); simplicial or supernodal, and the ordering, are
 /// set on `solver().cholmod()`.
-typedef CGAL::Eigen_solver_traits<Eigen::CholmodDecomposition<Sparse_matrix>> Cholmod_solver_traits;
+typedef CGAL::Eigen_solver_traits<internal::Cholmod_reordering_decomposition>
+    Cholmod_solver_traits;
 #endif
 
 /// Whether the solver `s` is compiled in (`Automatic` always is).
@@ -130,7 +170,13 @@ class Sparse_spd_factorization {
   /// matrix may store both triangles). Valid for every later `factorize()`
   /// of a matrix with the same pattern.
   bool analyze_pattern(const Sparse_matrix& A) {
-    m_traits.solver().analyzePattern(A);
+    return analyze_pattern_by(A, [&A](auto& solver) { solver.analyzePattern(A); });
+  }
+  /// Symbolic analysis of the pattern of `A` done by `analyze(solver())`,
+  /// e.g. with a given ordering.
+  template <class Analyze>
+  bool analyze_pattern_by(const Sparse_matrix& A, Analyze analyze) {
+    analyze(m_traits.solver());
     m_analyzed = m_traits.solver().info() == Eigen::Success;
     m_factorized = false;
     m_n = A.rows();
@@ -218,6 +264,43 @@ class Sparse_spd_solver {
     if (is_cholmod()) return m_cholmod.is_analyzed();
 #endif
     return m_ldlt.is_analyzed();
+  }
+  bool is_factorized() const {
+#ifdef CGAL_IP_HAVE_CHOLMOD
+    if (is_cholmod()) return m_cholmod.is_factorized();
+#endif
+    return m_ldlt.is_factorized();
+  }
+
+  /// The fill-reducing ordering of the last analysis, for
+  /// `analyze_pattern(A, ordering)`; empty for Eigen's LDLT, which always
+  /// computes its own.
+  std::vector<int> ordering() {
+#ifdef CGAL_IP_HAVE_CHOLMOD
+    if (is_cholmod() && m_cholmod.is_analyzed())
+      return m_cholmod.solver_traits().solver().permutation();
+#endif
+    return {};
+  }
+  /// The number of nonzeros of the factor predicted by the last analysis
+  /// (CHOLMOD; 0 for Eigen's LDLT).
+  double predicted_fill() {
+#ifdef CGAL_IP_HAVE_CHOLMOD
+    if (is_cholmod() && m_cholmod.is_analyzed())
+      return m_cholmod.solver_traits().solver().cholmod().lnz;
+#endif
+    return 0;
+  }
+  /// Symbolic analysis of `A` with the fill-reducing `ordering` of an
+  /// earlier analysis of a matrix of the same size (CHOLMOD); without one
+  /// (empty, another size, or Eigen's LDLT) `analyze_pattern(A)`.
+  bool analyze_pattern(const Sparse_matrix& A, std::vector<int> ordering) {
+#ifdef CGAL_IP_HAVE_CHOLMOD
+    if (is_cholmod() && static_cast<Eigen::Index>(ordering.size()) == A.rows())
+      return m_cholmod.analyze_pattern_by(
+          A, [&](auto& solver) { solver.analyze_with_permutation(A, ordering); });
+#endif
+    return analyze_pattern(A);
   }
 
  private:
