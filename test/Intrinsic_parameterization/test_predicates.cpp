@@ -645,6 +645,48 @@ BOOST_AUTO_TEST_CASE(semi_static_filter_boundary) {
                                               << abstained_convex);
 }
 
+BOOST_AUTO_TEST_CASE(integer_stage_against_exact_stage) {
+  // The 128/256-bit integer stage, where it applies (exponents within 8),
+  // agrees with the Mpzf stage on the adversarial sets, their perturbations
+  // and scalings, and random diamonds; it must apply to most of them.
+  std::vector<Diamond> cases = adversarial().all;
+  Rng rng(777);
+  for (int it = 0; it < 200000; ++it)
+    cases.push_back(random_diamond(rng));
+  std::size_t applied_d = 0, applied_c = 0, valid = 0, disagreements = 0, zeros = 0;
+  for (const Diamond& d : cases) {
+    if (!(IP::is_valid_triangle(d.l_ij, d.l_jk, d.l_ki) &&
+          IP::is_valid_triangle(d.l_ij, d.l_lj, d.l_il)))
+      continue;
+    ++valid;
+    const CGAL::Uncertain<CGAL::Sign> s =
+        IP::internal::delaunay_sign_integer(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj);
+    if (CGAL::is_certain(s)) {
+      ++applied_d;
+      const CGAL::Sign e = IP::internal::delaunay_sign_exact(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj);
+      if (CGAL::get_certain(s) != e) ++disagreements;
+      zeros += e == CGAL::ZERO;
+    }
+    const CGAL::Uncertain<bool> c =
+        IP::internal::convex_at_i_and_j_integer(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj);
+    if (CGAL::is_certain(c)) {
+      ++applied_c;
+      if (CGAL::get_certain(c) !=
+          IP::internal::convex_at_i_and_j_exact(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj))
+        ++disagreements;
+    }
+  }
+  BOOST_TEST(disagreements == 0u);
+#ifdef __SIZEOF_INT128__
+  BOOST_TEST(applied_d > valid / 2);
+  BOOST_TEST(applied_c > valid / 2);
+  BOOST_TEST(zeros > 100u); // exactly cocircular cases decided by the integer stage
+#endif
+  BOOST_TEST_MESSAGE("integer stage: " << valid << " valid diamonds, Delaunay decided "
+                                       << applied_d << " (" << zeros << " zero), convexity "
+                                       << applied_c);
+}
+
 BOOST_AUTO_TEST_CASE(exact_stage_number_types_agree) {
   // the generic polynomials give the same answers in Mpzf and Exact_rational
   for (const Diamond& d : adversarial().all) {

@@ -23,6 +23,7 @@
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/squared_distance_3.h>
 
@@ -133,6 +134,7 @@ public:
     m_length = m_mesh.template property_map<edge_descriptor, double>("e:ip_length").first;
     m_on_border = other.m_on_border;
     m_degree = other.m_degree;
+    m_delaunay = other.m_delaunay;
     m_error = other.m_error;
     m_observers.clear(); // observers belong to one object
     return *this;
@@ -231,11 +233,26 @@ public:
   }
 
   /// Exact local Delaunay test (cot α + cot β ≥ 0); border edges are Delaunay.
-  bool is_locally_delaunay(edge_descriptor e) const {
-    if (m_mesh.is_border(e)) return true;
-    const Diamond d = diamond(e);
-    return CGAL::Intrinsic_parameterization::is_locally_delaunay(d.l_ij, d.l_jk, d.l_ki, d.l_il,
-                                                                 d.l_lj);
+  bool is_locally_delaunay(edge_descriptor e) const { return delaunay_sign(e) != CGAL::NEGATIVE; }
+
+  /// Exact sign of cot α + cot β of an interior edge (see the free function
+  /// `delaunay_sign()`); `CGAL::POSITIVE` for a border edge. Uses the cached
+  /// sign when `cached_delaunay_sign()` has stored it since the edge's
+  /// diamond last changed.
+  CGAL::Sign delaunay_sign(edge_descriptor e) const {
+    if (e.idx() < m_delaunay.size() && m_delaunay[e.idx()] != unknown_sign)
+      return static_cast<CGAL::Sign>(m_delaunay[e.idx()]);
+    return compute_delaunay_sign(e);
+  }
+  /// Same, and stores the sign: a flip forgets the signs of the five edges
+  /// of its diamond (the only edges whose diamonds it changes), so repeated
+  /// tests of unchanged edges (e.g. a flip pass after Delaunay flipping)
+  /// cost a load.
+  CGAL::Sign cached_delaunay_sign(edge_descriptor e) {
+    if (e.idx() >= m_delaunay.size()) return compute_delaunay_sign(e); // invalid input
+    signed char& c = m_delaunay[e.idx()];
+    if (c == unknown_sign) c = static_cast<signed char>(compute_delaunay_sign(e));
+    return static_cast<CGAL::Sign>(c);
   }
 
   /// Whether `e` may be flipped so that the triangulation stays a simple,
@@ -317,6 +334,10 @@ public:
   halfedge_descriptor flip(const Diamond& d, double new_length) {
     CGAL_precondition(check_flip(d) == Flip_status::OK);
     for (Flip_observer* o : m_observers) o->before_flip(*this, d.h);
+    const halfedge_descriptor o = m_mesh.opposite(d.h);
+    for (halfedge_descriptor g : {d.h, m_mesh.next(d.h), m_mesh.prev(d.h), m_mesh.next(o),
+                                  m_mesh.prev(o)})
+      if (m_mesh.edge(g).idx() < m_delaunay.size()) m_delaunay[m_mesh.edge(g).idx()] = unknown_sign;
     CGAL::Euler::flip_edge(d.h, m_mesh);
     m_length[m_mesh.edge(d.h)] = new_length;
     --m_degree[d.i.idx()];
@@ -325,6 +346,16 @@ public:
     ++m_degree[d.l.idx()];
     for (Flip_observer* o : m_observers) o->after_flip(*this, d.h);
     return d.h;
+  }
+
+  /// Same, when the caller has computed `new_edge_sign`, the exact
+  /// `delaunay_sign()` of the new edge (of the five lengths of
+  /// `flipped_diamond(d, new_length)`): it is cached for the new edge.
+  halfedge_descriptor flip(const Diamond& d, double new_length, CGAL::Sign new_edge_sign) {
+    const halfedge_descriptor h = flip(d, new_length);
+    const std::size_t e = m_mesh.edge(h).idx();
+    if (e < m_delaunay.size()) m_delaunay[e] = static_cast<signed char>(new_edge_sign);
+    return h;
   }
 
   /// Flips `e` when `check_flip(e)` allows it; returns the status.
@@ -345,6 +376,12 @@ public:
   vertex_descriptor vertex(std::size_t i) const { return vertex_descriptor(i); }
 
 private:
+  CGAL::Sign compute_delaunay_sign(edge_descriptor e) const {
+    if (m_mesh.is_border(e)) return CGAL::POSITIVE;
+    const Diamond d = diamond(e);
+    return CGAL::Intrinsic_parameterization::delaunay_sign(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj);
+  }
+
   template <class TriangleMesh, class VertexPointMap>
   void build(const TriangleMesh& tm, VertexPointMap vpm) {
     typedef typename boost::property_traits<VertexPointMap>::value_type In_point;
@@ -355,26 +392,52 @@ private:
 
     m_length = m_mesh.template add_property_map<edge_descriptor, double>("e:ip_length", 0.0).first;
     std::vector<in_vertex> in_vertices;
-    std::size_t nv = 0;
-    for (in_vertex v : vertices(tm)) {
-      (void)v;
-      ++nv;
-    }
-    in_vertices.reserve(nv);
-    m_mesh.reserve(nv, 3 * num_faces(tm) / 2 + nv, num_faces(tm));
-    // index map built by hand: TriangleMesh may lack an internal vertex index
-    std::map<in_vertex, vertex_descriptor> index;
-    for (in_vertex v : vertices(tm)) {
-      const vertex_descriptor w = m_mesh.add_vertex(to_here(get(vpm, v)));
-      index.emplace(v, w);
+    for (in_vertex v : vertices(tm))
       in_vertices.push_back(v);
+    const std::size_t nv = in_vertices.size();
+    m_mesh.reserve(nv, 3 * num_faces(tm) / 2 + nv, num_faces(tm));
+    // vertex -> position in vertices(tm): through an (initialized) index map
+    // into a vector when its indices are distinct, else a std::map
+    // (TriangleMesh may lack an internal vertex index)
+    const auto vim = CGAL::get_initialized_vertex_index_map(tm);
+    std::vector<std::size_t> slot;
+    bool by_index = true;
+    for (std::size_t i = 0; i < nv && by_index; ++i) {
+      const std::size_t k = static_cast<std::size_t>(get(vim, in_vertices[i]));
+      if (k >= 4 * nv + 16) {
+        by_index = false;
+        break;
+      }
+      if (k >= slot.size()) slot.resize(k + 1, nv);
+      if (slot[k] != nv) by_index = false; // not distinct
+      slot[k] = i;
     }
+    std::map<in_vertex, std::size_t> index;
+    if (!by_index)
+      for (std::size_t i = 0; i < nv; ++i)
+        index.emplace(in_vertices[i], i);
+    auto position = [&](in_vertex v) -> std::size_t {
+      if (by_index) {
+        const std::size_t k = static_cast<std::size_t>(get(vim, v));
+        return k < slot.size() ? slot[k] : nv;
+      }
+      const auto it = index.find(v);
+      return it == index.end() ? nv : it->second;
+    };
+    for (std::size_t i = 0; i < nv; ++i)
+      m_mesh.add_vertex(to_here(get(vpm, in_vertices[i])));
     std::vector<vertex_descriptor> corners;
     std::size_t face_count = 0;
     for (in_face f : faces(tm)) {
       corners.clear();
-      for (in_vertex v : CGAL::vertices_around_face(halfedge(f, tm), tm))
-        corners.push_back(index[v]);
+      for (in_vertex v : CGAL::vertices_around_face(halfedge(f, tm), tm)) {
+        const std::size_t i = position(v);
+        if (i >= nv) {
+          m_error = "face " + std::to_string(face_count) + " has a vertex outside vertices()";
+          return;
+        }
+        corners.push_back(vertex_descriptor(static_cast<typename Triangle_mesh::size_type>(i)));
+      }
       if (corners.size() != 3) {
         m_error = "face " + std::to_string(face_count) + " is not a triangle";
         return;
@@ -393,11 +456,15 @@ private:
           CGAL::squared_distance(get(vpm, in_vertices[a.idx()]), get(vpm, in_vertices[b.idx()])));
       m_length[e] = std::sqrt(d2);
     }
+    // degrees and border flags in one sweep over the halfedges (each
+    // halfedge ends at one vertex; a border halfedge marks its target)
+    m_delaunay.assign(m_mesh.number_of_edges(), unknown_sign);
     m_on_border.assign(nv, false);
     m_degree.assign(nv, 0);
-    for (vertex_descriptor v : m_mesh.vertices()) {
-      m_on_border[v.idx()] = CGAL::is_border(v, m_mesh) != boost::none;
-      m_degree[v.idx()] = m_mesh.degree(v);
+    for (halfedge_descriptor h : m_mesh.halfedges()) {
+      const std::size_t t = m_mesh.target(h).idx();
+      ++m_degree[t];
+      if (m_mesh.is_border(h)) m_on_border[t] = true;
     }
   }
 
@@ -405,6 +472,9 @@ private:
   Edge_length_map m_length;
   std::vector<bool> m_on_border;
   std::vector<std::size_t> m_degree;
+  // cached `delaunay_sign()` per edge index, `unknown_sign` when not known
+  std::vector<signed char> m_delaunay;
+  static constexpr signed char unknown_sign = 2;
   std::string m_error;
   std::vector<Flip_observer*> m_observers;
 };

@@ -56,7 +56,8 @@ struct Flip_pass_options {
   double tau = 1e-12;
   /// Hard cap on flips in one pass (0: 20 × number of edges); hitting it is reported.
   std::size_t max_flips = 0;
-  /// Skip edges that are locally Delaunay (exact test, ~40 ns) before
+  /// Skip edges that are locally Delaunay (exact test, ~10 ns, or a load
+  /// when `tr` has the sign cached, e.g. after Delaunay flipping) before
   /// evaluating the energy. Exact for the harmonic and conformal energies,
   /// whose energy-decreasing flips are all intrinsic Delaunay flips (paper
   /// Sec. 6: the Dirichlet energy of a quad changes by a multiple of
@@ -224,12 +225,11 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
   // Evaluates e and flips it when accepted (the face energy cache follows).
   auto try_flip = [&](edge_descriptor e) -> bool {
     ++st.candidates;
-    const typename Tr::Diamond d = tr.diamond(e);
-    if (options.delaunay_prefilter &&
-        is_locally_delaunay(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj)) {
+    if (options.delaunay_prefilter && tr.cached_delaunay_sign(e) != CGAL::NEGATIVE) {
       ++st.skipped_delaunay;
       return false;
     }
+    const typename Tr::Diamond d = tr.diamond(e);
     const internal::Flip_candidate c = internal::evaluate_flip(energy, tr, d, uv, old_faces);
     switch (c.status) {
     case Flip_status::OK:
@@ -262,8 +262,7 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
       return false;
     }
     if (options.record_flips)
-      st.records.push_back({e.idx(), c.delta,
-                            is_locally_delaunay(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj)});
+      st.records.push_back({e.idx(), c.delta, tr.cached_delaunay_sign(e) != CGAL::NEGATIVE});
     const halfedge_descriptor h = tr.flip(d, c.new_length);
     if (cached) {
       const std::size_t f = m.face(h).idx(), g = m.face(m.opposite(h)).idx();
@@ -294,10 +293,8 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
     std::vector<typename Heap::handle_type> handle(m.number_of_edges());
     std::vector<char> in_heap(m.number_of_edges(), 0);
     auto gain_of = [&](edge_descriptor e) {
+      if (options.delaunay_prefilter && tr.cached_delaunay_sign(e) != CGAL::NEGATIVE) return -1.0;
       const typename Tr::Diamond d = tr.diamond(e);
-      if (options.delaunay_prefilter &&
-          is_locally_delaunay(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj))
-        return -1.0;
       const internal::Flip_candidate c = internal::evaluate_flip(energy, tr, d, uv, old_faces);
       if (c.status != Flip_status::OK || !c.uv_convex) return -1.0;
       return -c.delta - options.tau * c.magnitude; // > 0: worth flipping

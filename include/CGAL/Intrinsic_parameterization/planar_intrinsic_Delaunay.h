@@ -36,8 +36,10 @@ struct Delaunay_flip_statistics {
 /// flip the four outer edges of the diamond are enqueued) while every flip is
 /// admissible (`check_flip() == Flip_status::OK`) and the new edge passes the
 /// Delaunay test too (see `rounding_ties`). The Delaunay test is exact on the
-/// stored lengths. `max_flips` (0: 50 × number of edges) guards against
-/// endless flipping on adversarial rounding; hitting it is reported.
+/// stored lengths; its signs stay cached in `tr` (see
+/// `Intrinsic_triangulation::cached_delaunay_sign()`). `max_flips` (0: 50 ×
+/// number of edges) guards against endless flipping on adversarial rounding;
+/// hitting it is reported.
 template <class GeomTraits>
 Delaunay_flip_statistics make_planar_intrinsic_Delaunay(Intrinsic_triangulation<GeomTraits>& tr,
                                                         std::size_t max_flips = 0) {
@@ -88,12 +90,12 @@ Delaunay_flip_statistics make_planar_intrinsic_Delaunay(Intrinsic_triangulation<
       --size;
       queued[e.idx()] = 0;
       ++st.candidates;
-      const typename Tr::Diamond d = tr.diamond(e);
-      if (is_locally_delaunay(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj)) {
+      if (tr.cached_delaunay_sign(e) != CGAL::NEGATIVE) {
         left[e.idx()] = 0;
         continue;
       }
       mark_left(e);
+      const typename Tr::Diamond d = tr.diamond(e);
       double new_length = 0;
       if (tr.check_flip(d, new_length) != Flip_status::OK) {
         blocked.push_back(e);
@@ -104,8 +106,9 @@ Delaunay_flip_statistics make_planar_intrinsic_Delaunay(Intrinsic_triangulation<
         break;
       }
       const typename Tr::Diamond f = Tr::flipped_diamond(d, new_length);
-      if (!is_locally_delaunay(f.l_ij, f.l_jk, f.l_ki, f.l_il, f.l_lj)) continue; // rounding tie
-      const halfedge_descriptor h = tr.flip(d, new_length);
+      const CGAL::Sign fs = delaunay_sign(f.l_ij, f.l_jk, f.l_ki, f.l_il, f.l_lj);
+      if (fs == CGAL::NEGATIVE) continue; // rounding tie
+      const halfedge_descriptor h = tr.flip(d, new_length, fs);
       left[e.idx()] = 0; // Delaunay now (tested just above)
       ++st.flips;
       const halfedge_descriptor o = m.opposite(h);
@@ -117,7 +120,7 @@ Delaunay_flip_statistics make_planar_intrinsic_Delaunay(Intrinsic_triangulation<
     if (st.hit_flip_limit) break;
     bool again = false;
     for (edge_descriptor e : blocked)
-      if (!tr.is_locally_delaunay(e) && tr.check_flip(e) == Flip_status::OK) {
+      if (tr.cached_delaunay_sign(e) == CGAL::NEGATIVE && tr.check_flip(e) == Flip_status::OK) {
         push(m.halfedge(e));
         again = true;
       }
@@ -128,7 +131,7 @@ Delaunay_flip_statistics make_planar_intrinsic_Delaunay(Intrinsic_triangulation<
   // complete run these are among `left_list`; after hitting the flip limit
   // unexamined edges may be too, so every edge is checked.
   auto classify = [&](edge_descriptor e) {
-    if (tr.is_locally_delaunay(e)) return;
+    if (tr.cached_delaunay_sign(e) != CGAL::NEGATIVE) return;
     const typename Tr::Diamond d = tr.diamond(e);
     const Flip_status s = tr.check_flip(d);
     if (s == Flip_status::OK) {

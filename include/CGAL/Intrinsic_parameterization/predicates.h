@@ -17,7 +17,9 @@
 // polynomial in the five lengths (degree 3 for convexity, 4 for Delaunay).
 // Each polynomial is decided in three stages: a semi-static filter (plain
 // double evaluation against a forward error bound, no rounding-mode switch;
-// see `internal::Semi_static_bound`), then CGAL::Interval_nt under
+// see `internal::Semi_static_bound`), then exact 128/256-bit integer
+// arithmetic when the five lengths have close exponents (see
+// `internal::Integer_lengths`), then CGAL::Interval_nt under
 // CGAL::Protect_FPU_rounding (the idiom of CGAL/Filtered_predicate.h), and
 // only when the interval cannot decide an exact number type (CGAL::Mpzf when
 // available, else CGAL::Exact_rational). The last two stages evaluate the
@@ -42,6 +44,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -198,6 +202,102 @@ inline Uncertain<bool> convex_at_i_and_j_semi_static(double l_ij, double l_jk, d
   return Uncertain<bool>::indeterminate();
 }
 
+#ifdef __SIZEOF_INT128__
+/// Exact integer stage, for diamonds whose five lengths are within a factor
+/// 2^8 of each other (nearly all undecided cases of real meshes: cocircular
+/// quads of regular grids, flat vertices). Every finite positive normal
+/// double is M·2^(e-52) with an integer M < 2^53; with e_min the smallest
+/// exponent the lengths are the integers X = M·2^(e - e_min) < 2^61 times the
+/// same power of two, and the predicates (homogeneous) have the signs of
+/// their values at X: squares < 2^122 and their signed sums fit in 128 bits,
+/// and a sign of A·p + B·q (p, q > 0) needs only the signs of A and B and,
+/// when they differ, a comparison of two 256-bit products.
+struct Integer_lengths {
+  __extension__ typedef unsigned __int128 U128;
+  __extension__ typedef __int128 I128;
+  std::uint64_t X[5];
+  bool ok = false;
+  Integer_lengths(double a, double b, double c, double d, double e) {
+    const double l[5] = {a, b, c, d, e};
+    std::uint64_t bits[5];
+    int emin = 4096, emax = -1;
+    for (int i = 0; i < 5; ++i) {
+      std::memcpy(&bits[i], &l[i], sizeof(double));
+      const int ex = static_cast<int>((bits[i] >> 52) & 0x7ff);
+      if (ex == 0 || ex == 0x7ff || (bits[i] >> 63) != 0) return; // subnormal, zero, inf, NaN, < 0
+      emin = (std::min)(emin, ex);
+      emax = (std::max)(emax, ex);
+    }
+    if (emax - emin > 8) return;
+    for (int i = 0; i < 5; ++i) {
+      const int ex = static_cast<int>((bits[i] >> 52) & 0x7ff);
+      X[i] = ((bits[i] & ((std::uint64_t(1) << 52) - 1)) | (std::uint64_t(1) << 52)) << (ex - emin);
+    }
+    ok = true;
+  }
+  static I128 sq(std::uint64_t x) { return static_cast<I128>(static_cast<U128>(x) * x); }
+  static U128 magnitude(I128 a) { return a < 0 ? U128(0) - static_cast<U128>(a) : static_cast<U128>(a); }
+  /// Compares a·b with c·d (unsigned, exact, 256-bit products).
+  static int compare_products(U128 a, U128 b, U128 c, U128 d) {
+    U128 hi1, lo1, hi2, lo2;
+    multiply(a, b, hi1, lo1);
+    multiply(c, d, hi2, lo2);
+    if (hi1 != hi2) return hi1 < hi2 ? -1 : 1;
+    if (lo1 != lo2) return lo1 < lo2 ? -1 : 1;
+    return 0;
+  }
+  static void multiply(U128 a, U128 b, U128& hi, U128& lo) {
+    const std::uint64_t a0 = static_cast<std::uint64_t>(a), a1 = static_cast<std::uint64_t>(a >> 64);
+    const std::uint64_t b0 = static_cast<std::uint64_t>(b), b1 = static_cast<std::uint64_t>(b >> 64);
+    const U128 p00 = static_cast<U128>(a0) * b0, p01 = static_cast<U128>(a0) * b1,
+               p10 = static_cast<U128>(a1) * b0, p11 = static_cast<U128>(a1) * b1;
+    const U128 mid = (p00 >> 64) + static_cast<std::uint64_t>(p01) + static_cast<std::uint64_t>(p10);
+    lo = (mid << 64) | static_cast<std::uint64_t>(p00);
+    hi = p11 + (p01 >> 64) + (p10 >> 64) + (mid >> 64);
+  }
+  /// Sign of A·p + B·q for p, q > 0.
+  static CGAL::Sign sign_of_sum(I128 A, U128 p, I128 B, U128 q) {
+    const CGAL::Sign sa = A > 0 ? CGAL::POSITIVE : (A < 0 ? CGAL::NEGATIVE : CGAL::ZERO);
+    const CGAL::Sign sb = B > 0 ? CGAL::POSITIVE : (B < 0 ? CGAL::NEGATIVE : CGAL::ZERO);
+    if (sa == sb || sb == CGAL::ZERO) return sa;
+    if (sa == CGAL::ZERO) return sb;
+    const int c = compare_products(magnitude(A), p, magnitude(B), q);
+    return c > 0 ? sa : (c < 0 ? sb : CGAL::ZERO);
+  }
+};
+
+/// Integer stage of `delaunay_sign()` (indeterminate when not applicable).
+inline Uncertain<CGAL::Sign> delaunay_sign_integer(double l_ij, double l_jk, double l_ki,
+                                                   double l_il, double l_lj) {
+  typedef Integer_lengths I;
+  const I n(l_ij, l_jk, l_ki, l_il, l_lj);
+  if (!n.ok) return Uncertain<CGAL::Sign>::indeterminate();
+  const std::uint64_t ij = n.X[0], jk = n.X[1], ki = n.X[2], il = n.X[3], lj = n.X[4];
+  const I::I128 L = I::sq(ij);
+  const I::I128 Dk = I::sq(ki) + I::sq(jk) - L, Dl = I::sq(il) + I::sq(lj) - L;
+  return I::sign_of_sum(Dk, static_cast<I::U128>(il) * lj, Dl, static_cast<I::U128>(ki) * jk);
+}
+
+/// Integer stage of `is_strictly_convex_diamond()` (both triangles valid).
+inline Uncertain<bool> convex_at_i_and_j_integer(double l_ij, double l_jk, double l_ki,
+                                                 double l_il, double l_lj) {
+  typedef Integer_lengths I;
+  const I n(l_ij, l_jk, l_ki, l_il, l_lj);
+  if (!n.ok) return Uncertain<bool>::indeterminate();
+  const std::uint64_t ij = n.X[0], jk = n.X[1], ki = n.X[2], il = n.X[3], lj = n.X[4];
+  const I::I128 L = I::sq(ij), Pk = I::sq(ki) - I::sq(jk), Pl = I::sq(il) - I::sq(lj);
+  if (I::sign_of_sum(L + Pk, il, L + Pl, ki) != CGAL::POSITIVE) return false;
+  return I::sign_of_sum(L - Pk, lj, L - Pl, jk) == CGAL::POSITIVE;
+}
+#else
+inline Uncertain<CGAL::Sign> delaunay_sign_integer(double, double, double, double, double) {
+  return Uncertain<CGAL::Sign>::indeterminate();
+}
+inline Uncertain<bool> convex_at_i_and_j_integer(double, double, double, double, double) {
+  return Uncertain<bool>::indeterminate();
+}
+#endif
+
 /// Interval stage of `is_strictly_convex_diamond()` (both triangles already
 /// known to be valid); indeterminate when the exact stage is needed.
 inline Uncertain<bool> convex_at_i_and_j_filter(double l_ij, double l_jk, double l_ki, double l_il,
@@ -257,6 +357,8 @@ inline bool is_strictly_convex_diamond(double l_ij, double l_jk, double l_ki, do
   if (!is_valid_triangle(l_ij, l_jk, l_ki) || !is_valid_triangle(l_ij, l_lj, l_il)) return false;
   const Uncertain<bool> s = internal::convex_at_i_and_j_semi_static(l_ij, l_jk, l_ki, l_il, l_lj);
   if (is_certain(s)) return get_certain(s);
+  const Uncertain<bool> n = internal::convex_at_i_and_j_integer(l_ij, l_jk, l_ki, l_il, l_lj);
+  if (is_certain(n)) return get_certain(n);
   const Uncertain<bool> r = internal::convex_at_i_and_j_filter(l_ij, l_jk, l_ki, l_il, l_lj);
   if (is_certain(r)) return get_certain(r);
   return internal::convex_at_i_and_j_exact(l_ij, l_jk, l_ki, l_il, l_lj);
@@ -277,6 +379,8 @@ inline CGAL::Sign delaunay_sign(double l_ij, double l_jk, double l_ki, double l_
     return CGAL::ZERO;
   const Uncertain<CGAL::Sign> s = internal::delaunay_sign_semi_static(l_ij, l_jk, l_ki, l_il, l_lj);
   if (is_certain(s)) return get_certain(s);
+  const Uncertain<CGAL::Sign> n = internal::delaunay_sign_integer(l_ij, l_jk, l_ki, l_il, l_lj);
+  if (is_certain(n)) return get_certain(n);
   const Uncertain<CGAL::Sign> r = internal::delaunay_sign_filter(l_ij, l_jk, l_ki, l_il, l_lj);
   if (is_certain(r)) return get_certain(r);
   return internal::delaunay_sign_exact(l_ij, l_jk, l_ki, l_il, l_lj);

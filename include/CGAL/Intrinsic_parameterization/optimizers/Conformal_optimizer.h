@@ -121,6 +121,68 @@ inline Eigen::Matrix<double, 6, 6> uv_area_hessian() {
   return H;
 }
 
+/// E_C / A of `uv` (+infinity when the UV area is not positive).
+inline double conformal_ratio(const Conformal_energy& energy, const std::vector<Face_data>& faces,
+                              const UV_map& uv) {
+  const Energy_value e = evaluate_energy(energy, faces, uv);
+  return e.uv_area > 0 ? e.raw / e.uv_area : std::numeric_limits<double>::infinity();
+}
+
+/// The step t minimizing the ratio E_C / A on the line u(t) = `a` + t (`b` -
+/// `a`) (1 when no other point of the line is better). E_C and A are
+/// quadratic: with the bilinear forms e_0 = E(a), e_1 = E(a, d), e_2 = E(d)
+/// and a_0, a_1, a_2 likewise for A (d = b - a), the stationary points of
+/// (e_0 + 2t e_1 + t² e_2) / (a_0 + 2t a_1 + t² a_2) solve
+/// (e_2 a_1 - e_1 a_2) t² + (e_2 a_0 - e_0 a_2) t + (e_1 a_0 - e_0 a_1) = 0.
+/// Per face E = area (1/2 |J|² - det J) and A = area det J, J the Jacobian.
+inline double best_ratio_step(const std::vector<Face_data>& faces, const UV_map& a,
+                              const UV_map& b) {
+  double e0 = 0, e1 = 0, e2 = 0, a0 = 0, a1 = 0, a2 = 0;
+  for (const Face_data& f : faces) {
+    if (f.rest.is_degenerate()) continue;
+    Eigen::Matrix2d Ua, Ud;
+    Ua.col(0) = a[f.v[1]] - a[f.v[0]];
+    Ua.col(1) = a[f.v[2]] - a[f.v[0]];
+    Ud.col(0) = (b[f.v[1]] - a[f.v[1]]) - (b[f.v[0]] - a[f.v[0]]);
+    Ud.col(1) = (b[f.v[2]] - a[f.v[2]]) - (b[f.v[0]] - a[f.v[0]]);
+    const Eigen::Matrix2d Ja = Ua * f.rest.X_inv, Jd = Ud * f.rest.X_inv;
+    const double w = f.rest.area;
+    const double daa = Ja(0, 0) * Ja(1, 1) - Ja(0, 1) * Ja(1, 0);
+    const double ddd = Jd(0, 0) * Jd(1, 1) - Jd(0, 1) * Jd(1, 0);
+    const double dad =
+        0.5 * (Ja(0, 0) * Jd(1, 1) + Jd(0, 0) * Ja(1, 1) - Ja(0, 1) * Jd(1, 0) - Jd(0, 1) * Ja(1, 0));
+    e0 += w * (0.5 * Ja.squaredNorm() - daa);
+    e1 += w * (0.5 * Ja.cwiseProduct(Jd).sum() - dad);
+    e2 += w * (0.5 * Jd.squaredNorm() - ddd);
+    a0 += w * daa;
+    a1 += w * dad;
+    a2 += w * ddd;
+  }
+  auto ratio_at = [&](double t) {
+    const double A = a0 + t * (2 * a1 + t * a2);
+    return A > 0 ? (e0 + t * (2 * e1 + t * e2)) / A : std::numeric_limits<double>::infinity();
+  };
+  const double q2 = e2 * a1 - e1 * a2, q1 = e2 * a0 - e0 * a2, q0 = e1 * a0 - e0 * a1;
+  double roots[2] = {1.0, 1.0};
+  if (q2 != 0) {
+    const double disc = q1 * q1 - 4 * q2 * q0;
+    if (disc >= 0) {
+      const double s = -0.5 * (q1 + std::copysign(std::sqrt(disc), q1));
+      roots[0] = s / q2;
+      if (s != 0) roots[1] = q0 / s;
+    }
+  } else if (q1 != 0) {
+    roots[0] = -q0 / q1;
+  }
+  double best_t = 1.0, best = ratio_at(1.0);
+  for (double t : roots)
+    if (std::isfinite(t) && std::abs(t) <= 1e3 && ratio_at(t) < best) {
+      best = ratio_at(t);
+      best_t = t;
+    }
+  return best_t;
+}
+
 /// The conformal map with the vertices `pins` fixed at their `uv` values
 /// (the others are ignored): the minimizer of E_C, one SPD solve. With
 /// `max_refinements` > 0 the result is then moved to the free-boundary
@@ -199,9 +261,23 @@ inline int pinned_conformal_solve(const std::vector<Face_data>& faces,
     for (int i = 0; i < nf; ++i)
       uv[free_dof[i] / 2][free_dof[i] % 2] = X(i, 0);
     if (max_refinements <= 0) return solves;
-    const Energy_value e = evaluate_energy(energy, faces, uv);
-    const double ratio =
-        e.uv_area > 0 ? e.raw / e.uv_area : std::numeric_limits<double>::infinity();
+    double ratio = std::numeric_limits<double>::infinity();
+    if (k > 0) {
+      // extrapolate along the step: the best point of the line through the
+      // last iterate and its image (t = 1 is the plain fixed-point step)
+      const double t = best_ratio_step(faces, best, uv);
+      if (t != 1.0) {
+        UV_map plain = uv;
+        for (std::size_t d : free_dof)
+          uv[d / 2][d % 2] = best[d / 2][d % 2] + t * (plain[d / 2][d % 2] - best[d / 2][d % 2]);
+        ratio = conformal_ratio(energy, faces, uv);
+        if (!(ratio < best_ratio)) { // rounding: fall back to the plain step
+          uv.swap(plain);
+          ratio = std::numeric_limits<double>::infinity();
+        }
+      }
+    }
+    if (!(ratio < std::numeric_limits<double>::infinity())) ratio = conformal_ratio(energy, faces, uv);
     if (!(ratio < best_ratio)) break;
     const bool small_step = best_ratio - ratio <= tolerance * ratio;
     best_ratio = ratio;

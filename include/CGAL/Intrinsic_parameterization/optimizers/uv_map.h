@@ -244,7 +244,20 @@ inline bool all_finite(const UV_map& uv) {
 template <class DistortionEnergy, class GT>
 Energy_value evaluate_energy(const DistortionEnergy& energy, const Intrinsic_triangulation<GT>& tr,
                              const UV_map& uv) {
-  return internal::evaluate_energy(energy, internal::face_data(tr), uv);
+  // one face at a time (same terms, same order as on `internal::face_data(tr)`)
+  const auto& m = tr.mesh();
+  Energy_value e;
+  for (auto f : m.faces()) {
+    const auto h = m.halfedge(f);
+    const std::array<double, 3> L = tr.face_lengths(h);
+    const Rest_triangle t(L[0], L[1], L[2]);
+    const Eigen::Vector2d &a = uv[m.source(h).idx()], &b = uv[m.target(h).idx()],
+                          &c = uv[m.target(m.next(h)).idx()];
+    e.raw += triangle_energy(energy, t, a, b, c);
+    e.uv_area += triangle_uv_area(t, a, b, c);
+  }
+  e.reported = internal::reported_energy<DistortionEnergy>(e.raw, e.uv_area);
+  return e;
 }
 
 /// \ingroup PkgIntrinsicParameterizationOptimizers
