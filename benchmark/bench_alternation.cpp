@@ -86,6 +86,7 @@ struct Run {
   std::size_t outer = 0, flips = 0, position_iterations = 0;
   double seconds_flips = 0, seconds_positions = 0;
   bool hit_max_outer = false;
+  IP::Workspace_statistics workspace; // of the last run
   double time() const { return median(seconds); }
   double cpu_time() const { return median(cpu); }
 };
@@ -119,6 +120,7 @@ void run_config(const Energy& energy, const Tr& base, const IP::Parameterization
   r.seconds_flips = res.seconds_flips;
   r.seconds_positions = res.seconds_positions;
   r.hit_max_outer = res.alternation.hit_max_outer;
+  r.workspace = res.workspace;
   r.ok = res.ok() && std::isfinite(res.energy);
   if (!res.ok())
     r.error = std::string(IP::error_code_message(res.code)) + ": " + res.message;
@@ -465,6 +467,24 @@ int main(int argc, char** argv) {
   os << "(rel t: wall-clock ratio; CPU med: ratio of process CPU times; big med: median over "
         "meshes with >= "
      << big_faces << " faces)\n";
+  // item 4 of the issue: what the position steps of the alternating runs reused
+  for (const std::string& e : energies) {
+    IP::Workspace_statistics w;
+    std::size_t n = 0;
+    for (const Row& row : rows)
+      if (row.energy == e && row.run[ALT].ok) {
+        const IP::Workspace_statistics& s = row.run[ALT].workspace;
+        w.analyses += s.analyses;
+        w.reordered_analyses += s.reordered_analyses;
+        w.reused_analyses += s.reused_analyses;
+        w.reused_factorizations += s.reused_factorizations;
+        ++n;
+      }
+    os << "summary workspace " << e << " (alternating, " << n << " meshes): " << w.analyses
+       << " analyses with a new ordering, " << w.reordered_analyses
+       << " with the kept ordering, " << w.reused_analyses << " reused whole, "
+       << w.reused_factorizations << " reused factorizations\n";
+  }
   os << "summary: " << rows.size() << " (mesh, energy) rows, " << skipped
      << " meshes skipped (load/validation failure)\n";
 

@@ -441,6 +441,13 @@ std::string stats_json(const Run_context& ctx, const IP::Parameterization_option
   j.member("total", ctx.seconds.total);
   j.end_object();
 
+  j.key("workspace").begin_object(); // work the position steps reused from one another
+  j.member("analyses", res.workspace.analyses);
+  j.member("reordered_analyses", res.workspace.reordered_analyses);
+  j.member("reused_analyses", res.workspace.reused_analyses);
+  j.member("reused_factorizations", res.workspace.reused_factorizations);
+  j.end_object();
+
   j.key("outer_iterations").begin_array();
   for (const IP::Outer_iteration_record& r : res.alternation.iterations) {
     j.begin_object();

@@ -211,6 +211,22 @@ BOOST_AUTO_TEST_CASE(flip_every_k_iterations) {
   BOOST_TEST(r.alternation.iterations.back().positions_converged);
 }
 
+// Without flips, the interleaved schedule of the iterative energies does not
+// apply: the baseline is one position step to convergence.
+BOOST_AUTO_TEST_CASE(positions_only_is_one_converged_step) {
+  const Mesh mesh = ip_test::load(ip_test::repo_mesh("optcuts_cat"));
+  IP::Parameterization_options opt;
+  opt.set_flips(false);
+  const auto sd = run<IP::Symmetric_Dirichlet_energy>(mesh, false, opt);
+  const auto arap = run<IP::ARAP_energy>(mesh, false, opt);
+  for (const auto* r : {&sd, &arap}) {
+    BOOST_TEST_REQUIRE(r->ok(), r->message);
+    BOOST_TEST(r->alternation.iterations.size() == 1u);
+    BOOST_TEST(r->alternation.iterations[0].positions_converged);
+    BOOST_TEST(r->alternation.total_flips == 0u);
+  }
+}
+
 // An Optimizer_workspace shared by the position steps (as parameterize()
 // does) reuses the analysis on an unchanged triangulation, keeps the
 // ordering (or recomputes it when the fill grows) after flips, and ARAP's

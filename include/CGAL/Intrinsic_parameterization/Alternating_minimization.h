@@ -157,7 +157,9 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
     return std::chrono::duration<double>(Clock::now() - t).count();
   };
   const auto t_start = Clock::now();
-  const std::size_t flip_every = resolved_flip_every(options, Energy::default_optimizer);
+  // without flips there is nothing to interleave: positions to convergence
+  const std::size_t flip_every =
+      options.flips ? resolved_flip_every(options, Energy::default_optimizer) : 0;
   const std::size_t max_outer = resolved_max_outer(options, flip_every);
   Alternation_result res;
   if (options.initial == Initial_triangulation::Delaunay) {

@@ -94,6 +94,8 @@ struct Parameterization_result {
   Alternation_result alternation;      ///< per-outer-iteration records
   std::size_t position_iterations = 0; ///< summed over outer iterations
   double seconds_positions = 0, seconds_flips = 0, seconds_total = 0;
+  /// What the position steps could reuse from one another (see `Optimizer_workspace`).
+  Workspace_statistics workspace;
   /// The final intrinsic triangulation (connectivity + lengths; vertex i <-> input vertex i).
   std::shared_ptr<Intrinsic_triangulation<GeomTraits>> triangulation;
   UV_map uv; ///< the final UVs, indexed by vertex index
@@ -174,6 +176,7 @@ parameterize(Intrinsic_triangulation<GeomTraits>& tr, const DistortionEnergy& en
     res.position_iterations += r.position_iterations;
   }
   res.seconds_flips += res.alternation.seconds_initial_delaunay;
+  res.workspace = opt.workspace->statistics();
   if (!res.alternation.ok) {
     res.code = Error_code::OPTIMIZER_FAILED;
     res.message = res.alternation.message;
