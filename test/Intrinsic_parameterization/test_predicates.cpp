@@ -584,7 +584,8 @@ BOOST_AUTO_TEST_CASE(semi_static_filter_boundary) {
   base.insert(base.end(), a.degenerate.begin(), a.degenerate.end());
   for (int it = 0; it < 300; ++it) { // rounded cocircular and nearly flat ones
     Diamond d = random_diamond(rng);
-    while (!(rational_reference<CGAL::Mpzf>(d).valid_k && rational_reference<CGAL::Mpzf>(d).valid_l))
+    while (
+        !(rational_reference<CGAL::Mpzf>(d).valid_k && rational_reference<CGAL::Mpzf>(d).valid_l))
       d = random_diamond(rng);
     base.push_back(d);
   }
@@ -594,8 +595,8 @@ BOOST_AUTO_TEST_CASE(semi_static_filter_boundary) {
   };
   std::size_t cases = 0, decided_delaunay = 0, abstained_delaunay = 0, decided_convex = 0,
               abstained_convex = 0, near_decided = 0, disagreements = 0;
-  const double scales[] = {1.0, 0x1p-199, 0x1p-200, 0x1p-201, 0x1p+199, 0x1p+200, 0x1p+201,
-                           0.1, 3.0e-61, 1.0e60};
+  const double scales[] = {1.0,      0x1p-199, 0x1p-200, 0x1p-201, 0x1p+199,
+                           0x1p+200, 0x1p+201, 0.1,      3.0e-61,  1.0e60};
   for (const Diamond& d0 : base)
     for (int k : {0, 1, -1, 2, -3, 5, 8, -13, 21, 64, -200}) {
       Diamond d = d0;
@@ -637,12 +638,11 @@ BOOST_AUTO_TEST_CASE(semi_static_filter_boundary) {
   BOOST_TEST(abstained_delaunay > 100u);
   BOOST_TEST(abstained_convex > 100u);
   BOOST_TEST(near_decided > 100u);
-  BOOST_TEST_MESSAGE("semi-static boundary: " << cases << " diamonds, Delaunay decided "
-                                              << decided_delaunay << " (" << near_decided
-                                              << " within 2^-40 of zero), abstained "
-                                              << abstained_delaunay << "; convexity decided "
-                                              << decided_convex << ", abstained "
-                                              << abstained_convex);
+  BOOST_TEST_MESSAGE("semi-static boundary: "
+                     << cases << " diamonds, Delaunay decided " << decided_delaunay << " ("
+                     << near_decided << " within 2^-40 of zero), abstained " << abstained_delaunay
+                     << "; convexity decided " << decided_convex << ", abstained "
+                     << abstained_convex);
 }
 
 BOOST_AUTO_TEST_CASE(integer_stage_against_exact_stage) {
@@ -663,7 +663,8 @@ BOOST_AUTO_TEST_CASE(integer_stage_against_exact_stage) {
         IP::internal::delaunay_sign_integer(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj);
     if (CGAL::is_certain(s)) {
       ++applied_d;
-      const CGAL::Sign e = IP::internal::delaunay_sign_exact(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj);
+      const CGAL::Sign e =
+          IP::internal::delaunay_sign_exact(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj);
       if (CGAL::get_certain(s) != e) ++disagreements;
       zeros += e == CGAL::ZERO;
     }
@@ -682,9 +683,8 @@ BOOST_AUTO_TEST_CASE(integer_stage_against_exact_stage) {
   BOOST_TEST(applied_c > valid / 2);
   BOOST_TEST(zeros > 100u); // exactly cocircular cases decided by the integer stage
 #endif
-  BOOST_TEST_MESSAGE("integer stage: " << valid << " valid diamonds, Delaunay decided "
-                                       << applied_d << " (" << zeros << " zero), convexity "
-                                       << applied_c);
+  BOOST_TEST_MESSAGE("integer stage: " << valid << " valid diamonds, Delaunay decided " << applied_d
+                                       << " (" << zeros << " zero), convexity " << applied_c);
 }
 
 BOOST_AUTO_TEST_CASE(exact_stage_number_types_agree) {

@@ -335,8 +335,8 @@ public:
     CGAL_precondition(check_flip(d) == Flip_status::OK);
     for (Flip_observer* o : m_observers) o->before_flip(*this, d.h);
     const halfedge_descriptor o = m_mesh.opposite(d.h);
-    for (halfedge_descriptor g : {d.h, m_mesh.next(d.h), m_mesh.prev(d.h), m_mesh.next(o),
-                                  m_mesh.prev(o)})
+    for (halfedge_descriptor g :
+         {d.h, m_mesh.next(d.h), m_mesh.prev(d.h), m_mesh.next(o), m_mesh.prev(o)})
       if (m_mesh.edge(g).idx() < m_delaunay.size()) m_delaunay[m_mesh.edge(g).idx()] = unknown_sign;
     CGAL::Euler::flip_edge(d.h, m_mesh);
     m_length[m_mesh.edge(d.h)] = new_length;

@@ -208,8 +208,8 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
     for (auto f : m.faces())
       fe[f.idx()] = internal::face_energy(energy, tr, m.halfedge(f), uv, &fm[f.idx()]);
   }
-  auto old_faces = [&](typename Tr::face_descriptor f, typename Tr::face_descriptor g,
-                       double* e, double* mag) {
+  auto old_faces = [&](typename Tr::face_descriptor f, typename Tr::face_descriptor g, double* e,
+                       double* mag) {
     if (cached) {
       *e = fe[f.idx()] + fe[g.idx()];
       *mag = fm[f.idx()] + fm[g.idx()];

@@ -143,7 +143,8 @@ Delaunay_flip_statistics make_planar_intrinsic_Delaunay(Intrinsic_triangulation<
     if (s == Flip_status::DEGREE_TOO_LOW) ++st.blocked_degree;
   };
   if (st.hit_flip_limit) {
-    for (edge_descriptor e : m.edges()) classify(e);
+    for (edge_descriptor e : m.edges())
+      classify(e);
   } else {
     for (edge_descriptor e : left_list)
       if (left[e.idx()]) classify(e);

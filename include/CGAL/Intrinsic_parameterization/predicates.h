@@ -236,7 +236,9 @@ struct Integer_lengths {
     ok = true;
   }
   static I128 sq(std::uint64_t x) { return static_cast<I128>(static_cast<U128>(x) * x); }
-  static U128 magnitude(I128 a) { return a < 0 ? U128(0) - static_cast<U128>(a) : static_cast<U128>(a); }
+  static U128 magnitude(I128 a) {
+    return a < 0 ? U128(0) - static_cast<U128>(a) : static_cast<U128>(a);
+  }
   /// Compares a·b with c·d (unsigned, exact, 256-bit products).
   static int compare_products(U128 a, U128 b, U128 c, U128 d) {
     U128 hi1, lo1, hi2, lo2;
@@ -247,11 +249,14 @@ struct Integer_lengths {
     return 0;
   }
   static void multiply(U128 a, U128 b, U128& hi, U128& lo) {
-    const std::uint64_t a0 = static_cast<std::uint64_t>(a), a1 = static_cast<std::uint64_t>(a >> 64);
-    const std::uint64_t b0 = static_cast<std::uint64_t>(b), b1 = static_cast<std::uint64_t>(b >> 64);
+    const std::uint64_t a0 = static_cast<std::uint64_t>(a),
+                        a1 = static_cast<std::uint64_t>(a >> 64);
+    const std::uint64_t b0 = static_cast<std::uint64_t>(b),
+                        b1 = static_cast<std::uint64_t>(b >> 64);
     const U128 p00 = static_cast<U128>(a0) * b0, p01 = static_cast<U128>(a0) * b1,
                p10 = static_cast<U128>(a1) * b0, p11 = static_cast<U128>(a1) * b1;
-    const U128 mid = (p00 >> 64) + static_cast<std::uint64_t>(p01) + static_cast<std::uint64_t>(p10);
+    const U128 mid =
+        (p00 >> 64) + static_cast<std::uint64_t>(p01) + static_cast<std::uint64_t>(p10);
     lo = (mid << 64) | static_cast<std::uint64_t>(p00);
     hi = p11 + (p01 >> 64) + (p10 >> 64) + (mid >> 64);
   }
@@ -279,8 +284,8 @@ inline Uncertain<CGAL::Sign> delaunay_sign_integer(double l_ij, double l_jk, dou
 }
 
 /// Integer stage of `is_strictly_convex_diamond()` (both triangles valid).
-inline Uncertain<bool> convex_at_i_and_j_integer(double l_ij, double l_jk, double l_ki,
-                                                 double l_il, double l_lj) {
+inline Uncertain<bool> convex_at_i_and_j_integer(double l_ij, double l_jk, double l_ki, double l_il,
+                                                 double l_lj) {
   typedef Integer_lengths I;
   const I n(l_ij, l_jk, l_ki, l_il, l_lj);
   if (!n.ok) return Uncertain<bool>::indeterminate();

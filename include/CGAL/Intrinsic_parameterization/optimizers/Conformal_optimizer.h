@@ -149,8 +149,8 @@ inline double best_ratio_step(const std::vector<Face_data>& faces, const UV_map&
     const double w = f.rest.area;
     const double daa = Ja(0, 0) * Ja(1, 1) - Ja(0, 1) * Ja(1, 0);
     const double ddd = Jd(0, 0) * Jd(1, 1) - Jd(0, 1) * Jd(1, 0);
-    const double dad =
-        0.5 * (Ja(0, 0) * Jd(1, 1) + Jd(0, 0) * Ja(1, 1) - Ja(0, 1) * Jd(1, 0) - Jd(0, 1) * Ja(1, 0));
+    const double dad = 0.5 * (Ja(0, 0) * Jd(1, 1) + Jd(0, 0) * Ja(1, 1) - Ja(0, 1) * Jd(1, 0) -
+                              Jd(0, 1) * Ja(1, 0));
     e0 += w * (0.5 * Ja.squaredNorm() - daa);
     e1 += w * (0.5 * Ja.cwiseProduct(Jd).sum() - dad);
     e2 += w * (0.5 * Jd.squaredNorm() - ddd);
@@ -277,7 +277,8 @@ inline int pinned_conformal_solve(const std::vector<Face_data>& faces,
         }
       }
     }
-    if (!(ratio < std::numeric_limits<double>::infinity())) ratio = conformal_ratio(energy, faces, uv);
+    if (!(ratio < std::numeric_limits<double>::infinity()))
+      ratio = conformal_ratio(energy, faces, uv);
     if (!(ratio < best_ratio)) break;
     const bool small_step = best_ratio - ratio <= tolerance * ratio;
     best_ratio = ratio;
