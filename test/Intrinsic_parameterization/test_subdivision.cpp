@@ -218,6 +218,13 @@ Report check_subdivision(const std::string& label, const Mesh& sm, const Tr& tr,
       scale = std::max(scale, std::abs(sm.point(v)[c]));
   for (auto v : m.vertices()) {
     const IP::Subdivision_vertex_location& L = loc[v];
+    { // the readable property map and location() agree
+      const IP::Subdivision_vertex_location G = get(loc, v), C = cs.location(v);
+      if (G.input_vertex != C.input_vertex || G.input_edge != C.input_edge ||
+          G.edge_parameter != L.edge_parameter || C.intrinsic_edge != L.intrinsic_edge ||
+          C.intrinsic_parameter != L.intrinsic_parameter)
+        ++rep.bad_locations;
+    }
     if (v.idx() < V) {
       if (!L.is_input_vertex() || L.input_vertex != v.idx() ||
           m.point(v) != sm.point(Mesh::Vertex_index(v.idx())))

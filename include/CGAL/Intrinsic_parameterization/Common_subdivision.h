@@ -28,6 +28,8 @@
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/Dynamic_property_map.h>
 
+#include <boost/property_map/property_map.hpp>
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -36,6 +38,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -86,14 +89,14 @@ struct Common_subdivision_statistics {
 /// \ingroup PkgIntrinsicParameterizationRef
 /// The common subdivision of an input triangle mesh and an intrinsic
 /// triangulation of it, as a `CGAL::Surface_mesh` with properties:
-/// - `"v:location"` (`Subdivision_vertex_location`): where each vertex lies;
-///   vertex `i < input_vertices` is input vertex `i`, the others are crossings;
 /// - `"v:uv"` (`Point_2`), when per-vertex UVs of the intrinsic triangulation
 ///   were given: affine on every piece, equal to the intrinsic map;
 /// - `"f:input_face"` (`std::size_t`): the input face (position in `faces(tm)`)
 ///   containing the face;
 /// - `"f:intrinsic_face"` (`std::size_t`): the intrinsic face (index in
 ///   `tr.mesh()`) containing it.
+/// Vertex `i < input_vertices` is input vertex `i`, the others are crossings;
+/// `location(v)` (or `location_map()`) says where a vertex lies, and
 /// `input_edge_vertices(i)` lists the vertices along input edge `i` in order.
 /// Produced by `make_common_subdivision()`.
 class Common_subdivision {
@@ -104,7 +107,6 @@ class Common_subdivision {
   typedef CGAL::Surface_mesh<Point_3> Mesh;
   typedef Mesh::Vertex_index vertex_descriptor;
   typedef Mesh::Face_index face_descriptor;
-  typedef Mesh::Property_map<vertex_descriptor, Subdivision_vertex_location> Location_map;
   typedef Mesh::Property_map<vertex_descriptor, Point_2> UV_map;
   typedef Mesh::Property_map<face_descriptor, std::size_t> Face_index_map;
 
@@ -119,7 +121,44 @@ class Common_subdivision {
 
   bool has_uv() const { return m_has_uv; }
   UV_map uv_map() const { return m_uv; }
-  Location_map location_map() const { return m_location; }
+
+  /// Where vertex `v` lies on the input surface (computed from compact
+  /// per-crossing records, not stored per vertex).
+  Subdivision_vertex_location location(vertex_descriptor v) const {
+    Subdivision_vertex_location loc;
+    const std::size_t i = static_cast<std::size_t>(v.idx());
+    if (i < m_stats.input_vertices) {
+      loc.input_vertex = i;
+      return loc;
+    }
+    const Crossing_record& c = m_crossings[i - m_stats.input_vertices];
+    loc.input_edge = c.input_edge;
+    loc.edge_source = m_edge_source[c.input_edge];
+    loc.edge_target = m_edge_target[c.input_edge];
+    loc.edge_parameter = c.edge_parameter;
+    loc.intrinsic_edge = c.intrinsic_edge;
+    loc.intrinsic_parameter = c.intrinsic_parameter;
+    return loc;
+  }
+  /// A readable property map (`get(map, v)`, `map[v]`, returning by value)
+  /// over `location()`; it refers to this object, which must outlive it.
+  class Location_map {
+   public:
+    typedef vertex_descriptor key_type;
+    typedef Subdivision_vertex_location value_type;
+    typedef Subdivision_vertex_location reference;
+    typedef boost::readable_property_map_tag category;
+    Location_map() = default;
+    explicit Location_map(const Common_subdivision* s) : m_s(s) {}
+    Subdivision_vertex_location operator[](vertex_descriptor v) const { return m_s->location(v); }
+    friend Subdivision_vertex_location get(const Location_map& m, vertex_descriptor v) {
+      return m[v];
+    }
+
+   private:
+    const Common_subdivision* m_s = nullptr;
+  };
+  Location_map location_map() const { return Location_map(this); }
   Face_index_map input_face_map() const { return m_input_face; }
   Face_index_map intrinsic_face_map() const { return m_intrinsic_face; }
 
@@ -152,22 +191,32 @@ class Common_subdivision {
   }
 
   /// \cond SKIP_IN_MANUAL
+  // one per crossing (vertex input_vertices + id)
+  struct Crossing_record {
+    std::uint32_t input_edge, intrinsic_edge;
+    double edge_parameter, intrinsic_parameter;
+  };
   // filled by the extraction
   Mesh m_mesh;
   std::string m_error;
   Common_subdivision_statistics m_stats;
   bool m_has_uv = false;
   UV_map m_uv;
-  Location_map m_location;
   Face_index_map m_input_face, m_intrinsic_face;
-  std::vector<std::size_t> m_edge_source, m_edge_target, m_edge_first, m_edge_count;
+  std::vector<std::uint32_t> m_edge_source, m_edge_target, m_edge_first, m_edge_count;
   std::vector<std::uint32_t> m_edge_walk; // vertex ids of the crossings, edge by edge
+  std::vector<Crossing_record> m_crossings;
   /// \endcond
 };
 
 namespace internal {
 
 struct No_uv {};
+
+template <class TM>
+struct Subdivision_is_surface_mesh : std::false_type {};
+template <class P>
+struct Subdivision_is_surface_mesh<CGAL::Surface_mesh<P>> : std::true_type {};
 
 // UVs given as a vector (of Eigen::Vector2d, Point_2, anything with x(), y()).
 template <class P>
@@ -273,12 +322,6 @@ class Common_subdivision_builder {
 
   // ---------------------------------------------------------------------------
   bool check_input() {
-    typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor in_vertex;
-    typedef typename boost::graph_traits<TriangleMesh>::face_descriptor in_face;
-    typedef typename boost::property_traits<VertexPointMap>::value_type In_point;
-    typedef typename CGAL::Kernel_traits<In_point>::Kernel In_kernel;
-    CGAL::Cartesian_converter<In_kernel, Common_subdivision::Kernel> to_out;
-
     if (!m_nc.is_valid()) return error("normal coordinates are not valid: " + m_nc.error());
     if (&m_nc.triangulation() != &m_tr)
       return error("the normal coordinates belong to another intrinsic triangulation");
@@ -286,27 +329,68 @@ class Common_subdivision_builder {
     const std::size_t nv = m_tr.number_of_vertices();
     if (m_nc.number_of_input_vertices() != nv)
       return error("the normal coordinates do not match the triangulation's vertices");
-
-    // input vertices: index = position in vertices(tm)
+    // input vertex index = position in vertices(tm)
+    if constexpr (Subdivision_is_surface_mesh<TriangleMesh>::value) {
+      if (!m_tm.has_garbage())
+        return check_input_with([](typename TriangleMesh::Vertex_index v) {
+          return static_cast<std::size_t>(v.idx());
+        });
+    }
+    typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor in_vertex;
     auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), m_tm);
     std::size_t count = 0;
-    m_p3.clear();
-    m_p3.reserve(nv);
-    for (in_vertex v : vertices(m_tm)) {
-      put(index, v, count++);
-      const In_point& p = get(m_vpm, v);
-      m_p3.push_back(to_out(p));
-    }
+    for (in_vertex v : vertices(m_tm)) put(index, v, count++);
+    return check_input_with([&index](in_vertex v) { return get(index, v); });
+  }
+
+  template <class Index>
+  bool check_input_with(const Index& index) {
+    typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor in_vertex;
+    typedef typename boost::graph_traits<TriangleMesh>::face_descriptor in_face;
+    typedef typename boost::property_traits<VertexPointMap>::value_type In_point;
+    typedef typename CGAL::Kernel_traits<In_point>::Kernel In_kernel;
+    CGAL::Cartesian_converter<In_kernel, Common_subdivision::Kernel> to_out;
+    typedef Common_subdivision::vertex_descriptor V;
+    const std::size_t nv = m_tr.number_of_vertices();
+    const std::size_t count = static_cast<std::size_t>(std::distance(vertices(m_tm).begin(),
+                                                                     vertices(m_tm).end()));
     if (count != nv)
       return error("the input mesh has " + std::to_string(count) +
                    " vertices, the intrinsic triangulation " + std::to_string(nv));
-    for (std::size_t i = 0; i < nv; ++i)
-      if (!std::isfinite(m_p3[i].x()) || !std::isfinite(m_p3[i].y()) || !std::isfinite(m_p3[i].z()))
+
+    // crossing slots: edge e owns ids off[e] .. off[e] + n⁺_e - 1, from source(halfedge(e))
+    const std::size_t ne = m_m.number_of_edges();
+    m_off.resize(ne + 1);
+    std::size_t total = 0;
+    m_input_edges_in_tr = 0;
+    for (std::size_t e = 0; e < ne; ++e) {
+      m_off[e] = static_cast<std::uint32_t>(total);
+      m_input_edges_in_tr +=
+          m_nc.n(edge_descriptor(static_cast<typename TM::size_type>(e))) == -1 ? 1 : 0;
+      total += static_cast<std::size_t>(
+          m_nc.crossings(edge_descriptor(static_cast<typename TM::size_type>(e))));
+      if (total >= (std::numeric_limits<std::uint32_t>::max)() / 8)
+        return error("the common subdivision would be too large for a Surface_mesh");
+    }
+    m_off[ne] = static_cast<std::uint32_t>(total);
+    m_nv = nv;
+    m_total = total;
+    if (!prepare_output()) return false;
+
+    // input points, written directly as the first vertices of the result
+    Out_mesh& mesh = m_out.m_mesh;
+    for (in_vertex v : vertices(m_tm)) {
+      const std::size_t i = index(v);
+      const Point_3 p = to_out(get(m_vpm, v));
+      if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
         return error("input vertex " + std::to_string(i) + " has a non-finite coordinate");
+      mesh.point(V(static_cast<Out_size>(i))) = p;
+    }
     // faces: same order and corners as when the normal coordinates were made;
     // zero-area faces are reported (no layout of them can place crossings)
     std::size_t f = 0;
     const std::size_t nf = m_nc.number_of_input_faces();
+    const typename In_kernel::Collinear_3 collinear;
     for (in_face fd : faces(m_tm)) {
       if (f >= nf) return error("the input mesh has more faces than the normal coordinates");
       std::array<std::size_t, 3> c{{npos, npos, npos}};
@@ -314,7 +398,7 @@ class Common_subdivision_builder {
       int k = 0;
       for (in_vertex v : CGAL::vertices_around_face(halfedge(fd, m_tm), m_tm)) {
         if (k == 3) return error("input face " + std::to_string(f) + " is not a triangle");
-        c[k] = get(index, v);
+        c[k] = index(v);
         p[k] = get(m_vpm, v);
         ++k;
       }
@@ -327,7 +411,7 @@ class Common_subdivision_builder {
       if (!same)
         return error("input face " + std::to_string(f) +
                      " differs from the mesh the intrinsic triangulation was built from");
-      if (typename In_kernel::Collinear_3()(p[0], p[1], p[2]))
+      if (collinear(p[0], p[1], p[2]))
         return error("input face " + std::to_string(f) + " (vertices " + std::to_string(c[0]) +
                      ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) +
                      ") has zero area: its corners are collinear or coincide, so crossings "
@@ -340,45 +424,53 @@ class Common_subdivision_builder {
       return error("intrinsic face " + std::to_string(bad.idx()) +
                    " violates the strict triangle inequality: it cannot be laid out");
 
-    // UVs
-    m_has_uv = false;
-    m_uv2.clear();
-    double u, v;
-    if (subdivision_uv(m_uv, 0, u, v) || nv == 0) {
-      m_has_uv = nv > 0;
-      m_uv2.resize(2 * nv);
+    // UVs of the input vertices, written directly into the result
+    if (m_has_uv) {
+      double u, v;
       for (std::size_t i = 0; i < nv; ++i) {
         if (!subdivision_uv(m_uv, i, u, v))
           return error("the UV array has fewer entries (" + std::to_string(i) + ") than vertices");
         if (!std::isfinite(u) || !std::isfinite(v))
           return error("the UV of vertex " + std::to_string(i) + " is not finite");
-        m_uv2[2 * i] = u;
-        m_uv2[2 * i + 1] = v;
+        m_out.m_uv[V(static_cast<Out_size>(i))] = Common_subdivision::Point_2(u, v);
       }
     }
+    m_side.resize(total);
+    return true;
+  }
 
-    // crossing slots: edge e owns ids off[e] .. off[e] + n⁺_e - 1, from source(halfedge(e))
-    m_off.assign(m_m.number_of_edges() + 1, 0);
-    std::size_t total = 0;
-    for (std::size_t e = 0; e < m_m.number_of_edges(); ++e) {
-      m_off[e] = total;
-      total += static_cast<std::size_t>(
-          m_nc.crossings(edge_descriptor(static_cast<typename TM::size_type>(e))));
-    }
-    m_off[m_m.number_of_edges()] = total;
-    m_nv = nv;
-    m_total = total;
-    m_t.assign(total, 0.0);
-    m_s.assign(total, 0.0);
-    m_H.assign(total, npos);
+  // Sizes the result from the crossing counts: V + C vertices, E + 3C edges,
+  // F + 2C faces (see slice_all()), and creates its property maps.
+  bool prepare_output() {
+    typedef Common_subdivision::vertex_descriptor V;
+    Common_subdivision& out = m_out;
+    Out_mesh& mesh = out.m_mesh;
+    mesh.clear();
+    const std::size_t nverts = m_nv + m_total;
+    m_nfaces = m_m.number_of_faces() + 2 * m_total;
+    const std::size_t nedges = m_m.number_of_edges() + 3 * m_total;
+    if (nedges >= (std::numeric_limits<std::uint32_t>::max)() / 2)
+      return error("the common subdivision would be too large for a Surface_mesh");
+    mesh.resize(static_cast<Out_size>(nverts), static_cast<Out_size>(nedges),
+                static_cast<Out_size>(m_nfaces));
+    double u, v;
+    m_has_uv = m_nv > 0 && subdivision_uv(m_uv, 0, u, v);
+    out.m_has_uv = m_has_uv;
+    if (m_has_uv) out.m_uv = mesh.add_property_map<V, Common_subdivision::Point_2>("v:uv").first;
+    out.m_input_face =
+        mesh.add_property_map<Common_subdivision::face_descriptor, std::size_t>("f:input_face")
+            .first;
+    out.m_intrinsic_face =
+        mesh.add_property_map<Common_subdivision::face_descriptor, std::size_t>("f:intrinsic_face")
+            .first;
+    out.m_stats.input_vertices = m_nv;
     return true;
   }
 
   std::size_t crossing_id(halfedge_descriptor x, int k_from_source) const {
     const std::size_t e = x.idx() / 2;
-    const int n = m_nc.crossings(x);
-    const int k = (x.idx() % 2 == 0) ? k_from_source : n - 1 - k_from_source;
-    return m_off[e] + static_cast<std::size_t>(k);
+    if (x.idx() % 2 == 0) return m_off[e] + static_cast<std::size_t>(k_from_source);
+    return m_off[e + 1] - 1 - static_cast<std::size_t>(k_from_source);
   }
   bool forward(halfedge_descriptor x) const { return x.idx() % 2 == 0; } // x == halfedge(edge(x))
 
@@ -387,18 +479,20 @@ class Common_subdivision_builder {
     return sub_layout(l[0], l[1], l[2]);
   }
   // apex of face(g) given the unfolded positions of source(g) and target(g)
+  // (pt - ps has the intrinsic length e of g up to rounding: the layout is
+  // scaled by 1 / e rather than normalizing pt - ps, which saves a square root)
   Sub_v2 apex(halfedge_descriptor g, Sub_v2 ps, Sub_v2 pt, bool& ok) const {
-    const Sub_v2 L = layout(g);
-    Sub_v2 e1 = pt - ps;
-    const Sub_real len = std::sqrt(sub_dot(e1, e1));
-    if (!(len > 0) || !std::isfinite(static_cast<double>(len)) ||
-        !std::isfinite(static_cast<double>(L.x)) || !std::isfinite(static_cast<double>(L.y))) {
+    const std::array<double, 3> l = m_tr.face_lengths(g);
+    const Sub_v2 L = sub_layout(l[0], l[1], l[2]);
+    const Sub_real inv = Sub_real(1) / Sub_real(l[0]);
+    const Sub_real x = L.x * inv, y = L.y * inv;
+    if (!(l[0] > 0) || !std::isfinite(static_cast<double>(x)) ||
+        !std::isfinite(static_cast<double>(y))) {
       ok = false;
       return ps;
     }
-    e1.x /= len;
-    e1.y /= len;
-    return {ps.x + L.x * e1.x - L.y * e1.y, ps.y + L.x * e1.y + L.y * e1.x};
+    const Sub_v2 d = pt - ps;
+    return {ps.x + x * d.x - y * d.y, ps.y + x * d.y + y * d.x};
   }
 
   // ---------------------------------------------------------------------------
@@ -406,35 +500,38 @@ class Common_subdivision_builder {
   // from its lower-index endpoint, combinatorially.
   bool trace_all() {
     const std::size_t n_in_edges = m_nc.number_of_input_edges();
-    std::vector<std::size_t>& es = m_out.m_edge_source;
-    std::vector<std::size_t>& et = m_out.m_edge_target;
-    es.assign(n_in_edges, npos);
-    et.assign(n_in_edges, npos);
+    std::vector<std::uint32_t>& es = m_out.m_edge_source;
+    std::vector<std::uint32_t>& et = m_out.m_edge_target;
+    es.resize(n_in_edges);
+    et.resize(n_in_edges);
     m_out.m_edge_first.assign(n_in_edges, 0);
-    m_out.m_edge_count.assign(n_in_edges, 0);
+    m_out.m_edge_count.assign(n_in_edges, 0); // > 0 once traced
     m_out.m_edge_walk.clear();
     m_out.m_edge_walk.reserve(m_total);
-    std::vector<char> seen(n_in_edges, 0);
-
-    // input edges that are intrinsic edges
-    for (edge_descriptor e : m_m.edges()) {
-      if (m_nc.n(e) != -1) continue;
-      const halfedge_descriptor h = m_m.halfedge(e);
-      const vertex_descriptor u = m_m.source(h);
-      const std::size_t H = m_nc.input_halfedge_id(u, m_nc.roundabout(h));
-      const typename NC::Input_halfedge& ih = m_nc.input_halfedge(H);
-      if (ih.target != m_m.target(h).idx())
-        return error("intrinsic edge " + std::to_string(e.idx()) +
-                     " is marked as an input edge but its roundabout names another one");
-      if (seen[ih.edge]) return error("input edge " + std::to_string(ih.edge) + " found twice");
-      seen[ih.edge] = 1;
-      es[ih.edge] = (std::min)(std::size_t(u.idx()), ih.target);
-      et[ih.edge] = (std::max)(std::size_t(u.idx()), ih.target);
+    m_out.m_crossings.resize(m_total);
+    for (std::size_t c = 0; c < m_total; ++c) m_out.m_crossings[c].input_edge = unseen;
+    // endpoints of every input edge, from the input connectivity in memory order
+    // (an intrinsic edge with n = -1 is one of them, by the normal coordinates)
+    for (std::size_t v = 0; v < m_nv; ++v) {
+      const vertex_descriptor vd(static_cast<typename TM::size_type>(v));
+      const std::size_t b = m_nc.input_halfedge_id(vd, 0), d = m_nc.input_degree(vd);
+      for (std::size_t H = b; H < b + d; ++H) {
+        const typename NC::Input_halfedge& ih = m_nc.input_halfedge(H);
+        if (ih.edge >= n_in_edges || ih.target >= m_nv)
+          return error("input halfedge " + std::to_string(H) + " is out of range");
+        if (v < ih.target) {
+          es[ih.edge] = static_cast<std::uint32_t>(v);
+          et[ih.edge] = static_cast<std::uint32_t>(ih.target);
+        }
+      }
     }
+    std::size_t traced = 0;
 
     std::vector<Strip_crossing> strip;
     for (face_descriptor f : m_m.faces()) {
       halfedge_descriptor h = m_m.halfedge(f);
+      if (m_nc.n(h) <= 0 && m_nc.n(m_m.next(h)) <= 0 && m_nc.n(m_m.prev(h)) <= 0)
+        continue; // no crossed side, no fan
       Corner_counts cc;
       if (!m_nc.corner_counts(h, cc))
         return error("intrinsic face " + std::to_string(f.idx()) +
@@ -451,37 +548,51 @@ class Common_subdivision_builder {
       const std::size_t du = m_nc.input_degree(u);
       const std::size_t base = m_nc.roundabout(h) + (m_nc.n(h) == -1 ? 1 : 0);
       for (int t = 0; t < cc.fan[0]; ++t) {
-        const std::size_t H = m_nc.input_halfedge_id(u, (base + t) % du);
+        const std::size_t q = (base + t) % du;
+        const std::size_t H = m_nc.input_halfedge_id(u, q);
         const typename NC::Input_halfedge& ih = m_nc.input_halfedge(H);
         if (ih.target < u.idx()) continue; // traced from the other end
-        if (seen[ih.edge]) return error("input edge " + std::to_string(ih.edge) + " found twice");
-        seen[ih.edge] = 1;
-        if (!trace(h, cc, t, H, strip)) return false;
+        if (m_out.m_edge_count[ih.edge] != 0)
+          return error("input edge " + std::to_string(ih.edge) + " found twice");
+        // the input face right of u->w lies left of the previous CCW input halfedge at u
+        const std::size_t H_right = m_nc.input_halfedge_id(u, (q + du - 1) % du);
+        if (!trace(h, cc, t, H, H_right, strip)) return false;
+        ++traced;
       }
     }
-    for (std::size_t i = 0; i < n_in_edges; ++i)
-      if (!seen[i]) return error("input edge " + std::to_string(i) + " was not found in the trace");
-    for (std::size_t c = 0; c < m_total; ++c)
-      if (m_H[c] == npos) return error("a crossing slot was not reached by any input edge");
-    // keep the order along every intrinsic edge (exact from the slots)
+    if (traced + m_input_edges_in_tr != n_in_edges)
+      return error(std::to_string(n_in_edges - (std::min)(n_in_edges, traced + m_input_edges_in_tr)) +
+                   " input edges were not found in the trace (inconsistent normal coordinates)");
+    // every slot reached; keep the order along every intrinsic edge (exact from the slots)
+    Common_subdivision::Crossing_record* cr = m_out.m_crossings.data();
     for (std::size_t e = 0; e + 1 < m_off.size(); ++e)
-      for (std::size_t c = m_off[e] + 1; c < m_off[e + 1]; ++c)
-        if (m_t[c] < m_t[c - 1]) {
-          m_t[c] = m_t[c - 1];
+      for (std::size_t c = m_off[e]; c < m_off[e + 1]; ++c) {
+        if (cr[c].input_edge == unseen)
+          return error("a crossing slot was not reached by any input edge");
+        cr[c].intrinsic_edge = static_cast<std::uint32_t>(e);
+        if (c > m_off[e] && cr[c].intrinsic_parameter < cr[c - 1].intrinsic_parameter) {
+          cr[c].intrinsic_parameter = cr[c - 1].intrinsic_parameter;
           ++m_out.m_stats.clamped_parameters;
         }
+      }
     return true;
   }
 
   bool trace(halfedge_descriptor h, const Corner_counts& cc0, int t, std::size_t H,
-             std::vector<Strip_crossing>& strip) {
+             std::size_t H_right, std::vector<Strip_crossing>& strip) {
     const typename NC::Input_halfedge& ih = m_nc.input_halfedge(H);
     const vertex_descriptor u = m_m.source(h);
     const std::size_t w = ih.target;
     const std::size_t H_opp = ih.opposite;
-    m_out.m_edge_source[ih.edge] = u.idx();
-    m_out.m_edge_target[ih.edge] = w;
-    m_out.m_edge_first[ih.edge] = m_out.m_edge_walk.size();
+    const std::uint32_t in_edge = static_cast<std::uint32_t>(ih.edge);
+    m_out.m_edge_source[ih.edge] = static_cast<std::uint32_t>(u.idx());
+    m_out.m_edge_target[ih.edge] = static_cast<std::uint32_t>(w);
+    m_out.m_edge_first[ih.edge] = static_cast<std::uint32_t>(m_out.m_edge_walk.size());
+    m_out.m_edge_count[ih.edge] = 0;
+    // input faces left of the traced halfedge u->w and right of it
+    const std::uint32_t face_left = face32(ih.face);
+    const std::uint32_t face_right = face32(m_nc.input_halfedge(H_right).face);
+    Common_subdivision::Crossing_record* cr = m_out.m_crossings.data();
     strip.clear();
 
     // first face (u, a, b): the arc leaves through a->b at slot cut(a) + t from a
@@ -501,12 +612,17 @@ class Common_subdivision_builder {
                      std::to_string(u.idx()) + " left the slots of intrinsic edge " +
                      std::to_string(x.idx() / 2) + " (inconsistent normal coordinates)");
       const std::size_t id = crossing_id(x, px);
-      if (m_H[id] != npos)
+      if (cr[id].input_edge != unseen)
         return error("crossing slot " + std::to_string(px) + " of intrinsic edge " +
                      std::to_string(x.idx() / 2) + " reached twice");
+      cr[id].input_edge = in_edge;
       const halfedge_descriptor g = m_m.opposite(x); // the face we enter
-      // the input halfedge oriented to enter face(halfedge(e))
-      m_H[id] = forward(g) ? H : H_opp;
+      // the input halfedge entering face(halfedge(e)) is u->w if g is that halfedge: its
+      // left face lies on the side of source(halfedge(e)) along the edge
+      if (forward(g))
+        m_side[id] = {{face_left, face_right}};
+      else
+        m_side[id] = {{face_right, face_left}};
       m_out.m_edge_walk.push_back(static_cast<std::uint32_t>(m_nv + id));
       ++m_out.m_edge_count[ih.edge];
       strip.push_back({id, xs, xt, forward(x)});
@@ -552,8 +668,9 @@ class Common_subdivision_builder {
     // geometry: intersect the straight segment U W with every crossed edge
     const Sub_v2 UW = W - U;
     const Sub_real len2 = sub_dot(UW, UW);
-    const Point_3& p_u = m_p3[u.idx()];
-    const Point_3& p_w = m_p3[w];
+    const Point_3& p_u = m_out.m_mesh.point(Common_subdivision::vertex_descriptor(u.idx()));
+    const Point_3& p_w =
+        m_out.m_mesh.point(Common_subdivision::vertex_descriptor(static_cast<Out_size>(w)));
     const double L3 = std::sqrt(CGAL::to_double(CGAL::squared_distance(p_u, p_w)));
     if (!(len2 > 0) || !std::isfinite(static_cast<double>(len2)))
       return error("input edge " + std::to_string(ih.edge) + " unfolds to a degenerate segment");
@@ -584,8 +701,8 @@ class Common_subdivision_builder {
         ++m_out.m_stats.clamped_parameters;
       }
       s_prev = s;
-      m_s[sc.id] = static_cast<double>(s);
-      m_t[sc.id] = static_cast<double>(sc.forward ? tx : 1 - tx);
+      cr[sc.id].edge_parameter = static_cast<double>(s);
+      cr[sc.id].intrinsic_parameter = static_cast<double>(sc.forward ? tx : 1 - tx);
     }
     return true;
   }
@@ -618,17 +735,26 @@ class Common_subdivision_builder {
   std::size_t segment_face(halfedge_descriptor x, int s) const {
     const int n = m_nc.n(x);
     const vertex_descriptor a = m_m.source(x);
-    if (n == -1) return m_nc.input_halfedge(m_nc.input_halfedge_id(a, m_nc.roundabout(x))).face;
+    if (n == -1) { // x is an input halfedge (else inconsistent coordinates: no face)
+      const typename NC::Input_halfedge& ih =
+          m_nc.input_halfedge(m_nc.input_halfedge_id(a, m_nc.roundabout(x)));
+      return ih.target == m_m.target(x).idx() ? ih.face : npos;
+    }
     if (n == 0) {
       const std::size_t d = m_nc.input_degree(a);
       return m_nc.input_halfedge(m_nc.input_halfedge_id(a, (m_nc.roundabout(x) + d - 1) % d)).face;
     }
-    const std::size_t id = crossing_id(x, s < n ? s : n - 1);
-    std::size_t H = m_H[id];                              // enters face(halfedge(e))
-    if (!forward(x)) H = m_nc.input_halfedge(H).opposite; // now enters face(x)
-    // before the crossing (towards source(x)) lies left of H
-    if (s == n) H = m_nc.input_halfedge(H).opposite;
-    return m_nc.input_halfedge(H).face;
+    // side 0 of a crossing faces source(halfedge(e)), side 1 its target
+    const std::size_t e = x.idx() / 2;
+    std::uint32_t r;
+    if (forward(x))
+      r = s < n ? m_side[m_off[e] + s][0] : m_side[m_off[e] + n - 1][1];
+    else
+      r = s < n ? m_side[m_off[e + 1] - 1 - s][1] : m_side[m_off[e]][0];
+    return r == unseen ? npos : std::size_t(r);
+  }
+  static std::uint32_t face32(std::size_t f) {
+    return f == npos ? unseen : static_cast<std::uint32_t>(f);
   }
 
   // A convex piece: vertices pv[0..m) and the halfedges pe[i] from pv[i] to
@@ -678,28 +804,23 @@ class Common_subdivision_builder {
     typedef Common_subdivision::vertex_descriptor V;
     Common_subdivision& out = m_out;
     Out_mesh& mesh = out.m_mesh;
-    mesh.clear();
     const std::size_t ne = m_m.number_of_edges();
-    const std::size_t nverts = m_nv + m_total;
-    m_nfaces = m_m.number_of_faces() + 2 * m_total;
     const std::size_t nedges = ne + 3 * m_total;
-    if (nedges >= (std::numeric_limits<std::uint32_t>::max)() / 2)
-      return error("the common subdivision would be too large for a Surface_mesh");
-    mesh.resize(static_cast<Out_size>(nverts), static_cast<Out_size>(nedges),
-                static_cast<Out_size>(m_nfaces));
-    out.m_location = mesh.add_property_map<V, Subdivision_vertex_location>("v:location").first;
-    out.m_has_uv = m_has_uv;
-    if (m_has_uv) out.m_uv = mesh.add_property_map<V, Common_subdivision::Point_2>("v:uv").first;
-    out.m_input_face =
-        mesh.add_property_map<Common_subdivision::face_descriptor, std::size_t>("f:input_face")
-            .first;
-    out.m_intrinsic_face =
-        mesh.add_property_map<Common_subdivision::face_descriptor, std::size_t>("f:intrinsic_face")
-            .first;
     m_next_face = 0;
     m_next_inner = ne + m_total;
     for (face_descriptor f : m_m.faces()) {
       halfedge_descriptor g = m_m.halfedge(f);
+      {
+        const halfedge_descriptor gn = m_m.next(g), gp = m_m.next(gn);
+        if (m_nc.n(g) <= 0 && m_nc.n(gn) <= 0 && m_nc.n(gp) <= 0) { // one piece: the face
+          const std::uint32_t pv[3] = {m_m.source(g).idx(), m_m.target(g).idx(),
+                                       m_m.target(gn).idx()};
+          const std::uint32_t pe[3] = {seg(g, 0), seg(gn, 0), seg(gp, 0)};
+          m_inner_end = m_next_inner;
+          if (!piece(pv, pe, 3, g, 0, f.idx())) return false;
+          continue;
+        }
+      }
       Corner_counts cc;
       if (!m_nc.corner_counts(g, cc))
         return error("intrinsic face " + std::to_string(f.idx()) +
@@ -866,45 +987,28 @@ class Common_subdivision_builder {
     typedef Common_subdivision::vertex_descriptor V;
     Common_subdivision& out = m_out;
     Out_mesh& mesh = out.m_mesh;
-    for (std::size_t i = 0; i < m_nv; ++i) {
-      const V v(static_cast<Out_size>(i));
-      mesh.point(v) = m_p3[i];
-      Subdivision_vertex_location loc;
-      loc.input_vertex = i;
-      out.m_location[v] = loc;
-      if (m_has_uv) out.m_uv[v] = Common_subdivision::Point_2(m_uv2[2 * i], m_uv2[2 * i + 1]);
-    }
-    for (std::size_t ie = 0; ie + 1 < m_off.size(); ++ie) {
-      const halfedge_descriptor h =
-          m_m.halfedge(edge_descriptor(static_cast<typename TM::size_type>(ie)));
-      const std::size_t i = m_m.source(h).idx(), j = m_m.target(h).idx();
-      for (std::size_t c = m_off[ie]; c < m_off[ie + 1]; ++c) {
-        const std::size_t in_e = m_nc.input_halfedge(m_H[c]).edge;
-        const std::size_t a = out.m_edge_source[in_e], b = out.m_edge_target[in_e];
-        const double s = m_s[c];
-        const Point_3& pa = m_p3[a];
-        const Point_3& pb = m_p3[b];
-        const Point_3 p(pa.x() + s * (pb.x() - pa.x()), pa.y() + s * (pb.y() - pa.y()),
-                        pa.z() + s * (pb.z() - pa.z()));
-        if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
-          return error("crossing on intrinsic edge " + std::to_string(ie) +
-                       " got a non-finite position");
-        const V v(static_cast<Out_size>(m_nv + c));
-        mesh.point(v) = p;
-        Subdivision_vertex_location loc;
-        loc.input_edge = in_e;
-        loc.edge_source = a;
-        loc.edge_target = b;
-        loc.edge_parameter = s;
-        loc.intrinsic_edge = ie;
-        loc.intrinsic_parameter = m_t[c];
-        out.m_location[v] = loc;
-        if (m_has_uv) {
-          const double t = m_t[c];
-          out.m_uv[v] = Common_subdivision::Point_2(
-              m_uv2[2 * i] + t * (m_uv2[2 * j] - m_uv2[2 * i]),
-              m_uv2[2 * i + 1] + t * (m_uv2[2 * j + 1] - m_uv2[2 * i + 1]));
-        }
+    const Common_subdivision::Crossing_record* cr = out.m_crossings.data();
+    const std::uint32_t* es = out.m_edge_source.data();
+    const std::uint32_t* et = out.m_edge_target.data();
+    for (std::size_t c = 0; c < m_total; ++c) {
+      const std::uint32_t in_e = cr[c].input_edge;
+      const double s = cr[c].edge_parameter;
+      const Point_3& pa = mesh.point(V(es[in_e]));
+      const Point_3& pb = mesh.point(V(et[in_e]));
+      const Point_3 p(pa.x() + s * (pb.x() - pa.x()), pa.y() + s * (pb.y() - pa.y()),
+                      pa.z() + s * (pb.z() - pa.z()));
+      if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+        return error("crossing on intrinsic edge " + std::to_string(cr[c].intrinsic_edge) +
+                     " got a non-finite position");
+      const V v(static_cast<Out_size>(m_nv + c));
+      mesh.point(v) = p;
+      if (m_has_uv) {
+        const halfedge_descriptor h = m_m.halfedge(edge_descriptor(cr[c].intrinsic_edge));
+        const Common_subdivision::Point_2& a = out.m_uv[V(m_m.source(h).idx())];
+        const Common_subdivision::Point_2& b = out.m_uv[V(m_m.target(h).idx())];
+        const double t = cr[c].intrinsic_parameter;
+        out.m_uv[v] =
+            Common_subdivision::Point_2(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y()));
       }
     }
     Common_subdivision_statistics& st = out.m_stats;
@@ -939,13 +1043,13 @@ class Common_subdivision_builder {
   Common_subdivision& m_out;
   const TM& m_m;
 
-  std::vector<Point_3> m_p3;
+  static constexpr std::uint32_t unseen = (std::numeric_limits<std::uint32_t>::max)();
   bool m_has_uv = false;
-  std::vector<double> m_uv2;
   std::size_t m_nv = 0, m_total = 0;
-  std::vector<std::size_t> m_off; // per intrinsic edge
-  std::vector<double> m_t, m_s;   // per crossing
-  std::vector<std::size_t> m_H;   // per crossing: input halfedge entering face(halfedge(e))
+  std::size_t m_input_edges_in_tr = 0; // intrinsic edges with n = -1
+  std::vector<std::uint32_t> m_off; // per intrinsic edge: its first crossing id
+  // per crossing: the input faces on the side of source(halfedge(e)) and of its target
+  std::vector<std::array<std::uint32_t, 2>> m_side;
   std::size_t m_nfaces = 0, m_next_face = 0, m_next_inner = 0, m_inner_end = 0;
 };
 
