@@ -153,7 +153,8 @@ int main(int argc, char** argv) {
   std::map<std::string, std::vector<double>> rel, ratio, per;
   std::map<std::string, std::vector<std::string>> who;
   std::cout << std::setw(38) << std::left << "mesh" << std::right << std::setw(8) << "faces";
-  for (const std::string& n : energies) std::cout << std::setw(30) << n;
+  for (const std::string& n : energies)
+    std::cout << std::setw(30) << n;
   std::cout << "\n" << std::setw(46) << "";
   for (std::size_t k = 0; k < energies.size(); ++k)
     std::cout << std::setw(30) << "t_sub/t_opt  ms_sub  V ratio";
@@ -207,10 +208,11 @@ int main(int argc, char** argv) {
         q.empty() ? 0 : static_cast<std::size_t>(std::max_element(q.begin(), q.end()) - q.begin());
     std::cout << "  " << std::setw(20) << std::left << n << std::right << " t_sub/t_opt median "
               << bench::median(q) << " p95 " << bench::quantile(q, 0.95) << " max "
-              << bench::quantile(q, 1.0) << (q.empty() ? "" : " (" + who[n][imax_q] + ")")
-              << "\n  " << std::setw(20) << "" << " s per 200k faces median " << bench::median(p)
-              << " max " << bench::quantile(p, 1.0)
-              << (p.empty() ? "" : " (" + who[n][imax_p] + ")") << "\n  " << std::setw(20) << ""
+              << bench::quantile(q, 1.0) << (q.empty() ? "" : " (" + who[n][imax_q] + ")") << "\n  "
+              << std::setw(20) << ""
+              << " s per 200k faces median " << bench::median(p) << " max "
+              << bench::quantile(p, 1.0) << (p.empty() ? "" : " (" + who[n][imax_p] + ")") << "\n  "
+              << std::setw(20) << ""
               << " vertex ratio mean " << mean(ratio[n]) << " median " << bench::median(ratio[n])
               << " p95 " << bench::quantile(ratio[n], 0.95) << "  (" << q.size() << " meshes)\n";
   }

@@ -339,7 +339,8 @@ class Common_subdivision_builder {
     typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor in_vertex;
     auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), m_tm);
     std::size_t count = 0;
-    for (in_vertex v : vertices(m_tm)) put(index, v, count++);
+    for (in_vertex v : vertices(m_tm))
+      put(index, v, count++);
     return check_input_with([&index](in_vertex v) { return get(index, v); });
   }
 
@@ -352,8 +353,8 @@ class Common_subdivision_builder {
     CGAL::Cartesian_converter<In_kernel, Common_subdivision::Kernel> to_out;
     typedef Common_subdivision::vertex_descriptor V;
     const std::size_t nv = m_tr.number_of_vertices();
-    const std::size_t count = static_cast<std::size_t>(std::distance(vertices(m_tm).begin(),
-                                                                     vertices(m_tm).end()));
+    const std::size_t count =
+        static_cast<std::size_t>(std::distance(vertices(m_tm).begin(), vertices(m_tm).end()));
     if (count != nv)
       return error("the input mesh has " + std::to_string(count) +
                    " vertices, the intrinsic triangulation " + std::to_string(nv));
@@ -509,7 +510,8 @@ class Common_subdivision_builder {
     m_out.m_edge_walk.clear();
     m_out.m_edge_walk.reserve(m_total);
     m_out.m_crossings.resize(m_total);
-    for (std::size_t c = 0; c < m_total; ++c) m_out.m_crossings[c].input_edge = unseen;
+    for (std::size_t c = 0; c < m_total; ++c)
+      m_out.m_crossings[c].input_edge = unseen;
     // endpoints of every input edge, from the input connectivity in memory order
     // (an intrinsic edge with n = -1 is one of them, by the normal coordinates)
     for (std::size_t v = 0; v < m_nv; ++v) {
@@ -561,8 +563,9 @@ class Common_subdivision_builder {
       }
     }
     if (traced + m_input_edges_in_tr != n_in_edges)
-      return error(std::to_string(n_in_edges - (std::min)(n_in_edges, traced + m_input_edges_in_tr)) +
-                   " input edges were not found in the trace (inconsistent normal coordinates)");
+      return error(
+          std::to_string(n_in_edges - (std::min)(n_in_edges, traced + m_input_edges_in_tr)) +
+          " input edges were not found in the trace (inconsistent normal coordinates)");
     // every slot reached; keep the order along every intrinsic edge (exact from the slots)
     Common_subdivision::Crossing_record* cr = m_out.m_crossings.data();
     for (std::size_t e = 0; e + 1 < m_off.size(); ++e)
@@ -1047,7 +1050,7 @@ class Common_subdivision_builder {
   bool m_has_uv = false;
   std::size_t m_nv = 0, m_total = 0;
   std::size_t m_input_edges_in_tr = 0; // intrinsic edges with n = -1
-  std::vector<std::uint32_t> m_off; // per intrinsic edge: its first crossing id
+  std::vector<std::uint32_t> m_off;    // per intrinsic edge: its first crossing id
   // per crossing: the input faces on the side of source(halfedge(e)) and of its target
   std::vector<std::array<std::uint32_t, 2>> m_side;
   std::size_t m_nfaces = 0, m_next_face = 0, m_next_inner = 0, m_inner_end = 0;
