@@ -29,6 +29,8 @@
 #include <string>
 #include <vector>
 
+#include "test_support.h"
+
 namespace IP = CGAL::Intrinsic_parameterization;
 typedef CGAL::Epick K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
@@ -662,15 +664,8 @@ BOOST_AUTO_TEST_CASE(coordinates_match_geometric_tracing) {
 // (random flips, then planar Delaunay flipping).
 BOOST_AUTO_TEST_CASE(corpus_tracing_sweep, *boost::unit_test::disabled()) {
   namespace fs = std::filesystem;
-  const fs::path dir(IP_SHARED_MESHES);
-  if (!fs::exists(dir)) {
-    std::cout << "corpus_tracing_sweep: " << dir << " not found, skipped" << std::endl;
-    return;
-  }
-  std::vector<fs::path> files;
-  for (const auto& de : fs::directory_iterator(dir))
-    if (de.path().extension() == ".off") files.push_back(de.path());
-  std::sort(files.begin(), files.end());
+  const std::vector<fs::path> files = ip_test::corpus_files("corpus_tracing_sweep");
+  if (files.empty()) return;
   std::mt19937_64 rng(5);
   std::size_t meshes = 0, mismatches = 0, unreliable = 0, traced = 0;
   for (const fs::path& p : files) {

@@ -37,6 +37,8 @@
 #include <string>
 #include <vector>
 
+#include "test_support.h"
+
 namespace IP = CGAL::Intrinsic_parameterization;
 namespace SMP = CGAL::Surface_mesh_parameterization;
 namespace fs = std::filesystem;
@@ -374,15 +376,8 @@ BOOST_AUTO_TEST_CASE(not_worse_than_cgal_lscm_and_arap) {
 // has no inverted triangle. Both energies are evaluated with our reported
 // convention; an absolute 1e-12 absorbs round-off on flat meshes (both ~0).
 BOOST_AUTO_TEST_CASE(corpus_conformal_not_worse_than_cgal_lscm, *boost::unit_test::disabled()) {
-  const fs::path dir(IP_SHARED_MESHES);
-  if (!fs::is_directory(dir)) {
-    BOOST_TEST_MESSAGE("skipped: " << dir << " not found");
-    return;
-  }
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".off") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+  const std::vector<fs::path> files = ip_test::corpus_files("corpus_conformal_not_worse_than_cgal_lscm");
+  if (files.empty()) return;
   int compared = 0, passed = 0;
   for (const fs::path& p : files) {
     BOOST_TEST_CONTEXT(p.filename().string()) {
@@ -763,15 +758,8 @@ BOOST_AUTO_TEST_CASE(libigl_face_symmetric_dirichlet_timing, *boost::unit_test::
 }
 
 BOOST_AUTO_TEST_CASE(corpus_symmetric_dirichlet, *boost::unit_test::disabled()) {
-  const fs::path dir(IP_SHARED_MESHES);
-  if (!fs::is_directory(dir)) {
-    BOOST_TEST_MESSAGE("skipped: " << dir << " not found");
-    return;
-  }
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".off") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+  const std::vector<fs::path> files = ip_test::corpus_files("corpus_symmetric_dirichlet");
+  if (files.empty()) return;
   const auto t0 = std::chrono::steady_clock::now();
   int failures = 0, not_converged = 0;
   for (const fs::path& p : files) {
@@ -799,15 +787,8 @@ BOOST_AUTO_TEST_CASE(corpus_symmetric_dirichlet, *boost::unit_test::disabled()) 
 }
 
 BOOST_AUTO_TEST_CASE(corpus_all_optimizers, *boost::unit_test::disabled()) {
-  const fs::path dir(IP_SHARED_MESHES);
-  if (!fs::is_directory(dir)) {
-    BOOST_TEST_MESSAGE("skipped: " << dir << " not found");
-    return;
-  }
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".off") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+  const std::vector<fs::path> files = ip_test::corpus_files("corpus_all_optimizers");
+  if (files.empty()) return;
   const auto t0 = std::chrono::steady_clock::now();
   double t_h = 0, t_c = 0, t_a = 0;
   int arap_cap = 0;

@@ -37,6 +37,8 @@
 #include <string>
 #include <vector>
 
+#include "test_support.h"
+
 namespace IP = CGAL::Intrinsic_parameterization;
 typedef CGAL::Epick K;
 typedef K::Point_3 Point_3;
@@ -529,15 +531,8 @@ BOOST_AUTO_TEST_CASE(generic_inputs_and_uv_kinds) {
 // under 20k faces after planar Delaunay flipping.
 BOOST_AUTO_TEST_CASE(corpus_sweep, *boost::unit_test::disabled()) {
   namespace fs = std::filesystem;
-  const fs::path dir(IP_SHARED_MESHES);
-  if (!fs::exists(dir)) {
-    std::cout << "corpus_sweep: " << dir << " not found, skipped" << std::endl;
-    return;
-  }
-  std::vector<fs::path> files;
-  for (const auto& de : fs::directory_iterator(dir))
-    if (de.path().extension() == ".off") files.push_back(de.path());
-  std::sort(files.begin(), files.end());
+  const std::vector<fs::path> files = ip_test::corpus_files("corpus_sweep");
+  if (files.empty()) return;
   double total_faces = 0, total_seconds = 0;
   std::size_t done = 0, reported = 0;
   for (const fs::path& p : files) {

@@ -11,9 +11,12 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/io.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <set>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace ip_test {
 
@@ -29,6 +32,22 @@ M load(const std::string& path) {
   M m;
   BOOST_TEST_REQUIRE(CGAL::IO::read_polygon_mesh(path, m), "cannot read " << path);
   return m;
+}
+
+// The .off meshes of the shared corpus (IP_SHARED_MESHES), sorted by name;
+// none, with a message naming the test `who`, when the corpus is absent.
+inline std::vector<std::filesystem::path> corpus_files(const char* who) {
+  namespace fs = std::filesystem;
+  const fs::path dir(IP_SHARED_MESHES);
+  std::vector<fs::path> files;
+  if (!fs::is_directory(dir)) {
+    BOOST_TEST_MESSAGE(who << ": " << dir << " not found, skipped");
+    return files;
+  }
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".off") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 // Simple, planar triangulation of a disk: valid halfedge structure, no

@@ -281,18 +281,14 @@ BOOST_AUTO_TEST_CASE(planar_delaunay_on_repository_meshes) {
 // default run, executed by the CTest entry labelled "corpus".
 BOOST_AUTO_TEST_CASE(planar_delaunay_corpus_sweep, *boost::unit_test::disabled()) {
   namespace fs = std::filesystem;
-  const fs::path dir(IP_SHARED_MESHES);
-  if (!fs::is_directory(dir)) {
-    BOOST_TEST_MESSAGE("corpus not present at " << dir << ": skipped");
-    return;
-  }
+  const std::vector<fs::path> files = ip_test::corpus_files("planar_delaunay_corpus_sweep");
+  if (files.empty()) return;
   std::size_t tested = 0;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.path().extension() != ".off") continue;
+  for (const fs::path& p : files) {
     Mesh sm;
-    if (!CGAL::IO::read_polygon_mesh(entry.path().string(), sm)) continue;
+    if (!CGAL::IO::read_polygon_mesh(p.string(), sm)) continue;
     if (sm.number_of_faces() >= 5000) continue;
-    check_delaunay_result(sm, entry.path().stem().string());
+    check_delaunay_result(sm, p.stem().string());
     ++tested;
   }
   BOOST_TEST(tested > 10u);
