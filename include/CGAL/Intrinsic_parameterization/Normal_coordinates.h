@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <limits>
 #include <string>
@@ -115,7 +116,8 @@ inline Flipped_normal_coordinates flipped_normal_coordinates(int n_ij, int n_jk,
 ///   is interior, so that the CCW sweep covers the faces);
 /// - the input connectivity itself (captured at construction): for each
 ///   vertex its input halfedges in CCW order with their targets, edges and
-///   faces, and the corners of each input face.
+///   faces, the corners of each input face and the endpoints of each input
+///   edge.
 ///
 /// The object registers itself as a `Flip_observer` of the triangulation
 /// given to the constructor and unregisters in its destructor; it is neither
@@ -205,12 +207,23 @@ class Normal_coordinates : public Intrinsic_triangulation<GeomTraits>::Flip_obse
     return static_cast<std::size_t>(std::upper_bound(m_in_offset.begin(), m_in_offset.end(), id) -
                                     m_in_offset.begin() - 1);
   }
-  const Input_halfedge& input_halfedge(std::size_t id) const { return m_in_halfedges[id]; }
+  /// (returned by value: stored as 32-bit integers)
+  Input_halfedge input_halfedge(std::size_t id) const {
+    const Compact_halfedge& c = m_in_halfedges[id];
+    return {c.target, c.edge, c.face == no_face32 ? npos : std::size_t(c.face), c.opposite};
+  }
   std::size_t number_of_input_halfedges() const { return m_in_halfedges.size(); }
   /// Corner `c` (0, 1, 2) of input face `f`, counterclockwise.
   std::size_t input_face_vertex(std::size_t f, int c) const {
     return m_in_face_vertices[3 * f + c];
   }
+  /// Endpoints of input edge `i` (input vertex indices, source < target).
+  std::size_t input_edge_source(std::size_t i) const { return m_in_edge_vertices[2 * i]; }
+  std::size_t input_edge_target(std::size_t i) const { return m_in_edge_vertices[2 * i + 1]; }
+  /// \cond SKIP_IN_MANUAL
+  // source, target of every input edge, contiguous (for copying)
+  const std::uint32_t* input_edge_vertices_data() const { return m_in_edge_vertices.data(); }
+  /// \endcond
 
   // --- Flip_observer --------------------------------------------------------
   void before_flip(const Triangulation& tr, halfedge_descriptor h) override {
@@ -234,8 +247,8 @@ class Normal_coordinates : public Intrinsic_triangulation<GeomTraits>::Flip_obse
       m_error = "inconsistent normal coordinates around edge " + std::to_string(h.idx() / 2) +
                 " at a flip";
     m_n[h.idx() / 2] = m_pending.n_kl;
-    m_r[h.idx()] = m_pending.r_kl;
-    m_r[tr.mesh().opposite(h).idx()] = m_pending.r_lk;
+    m_r[h.idx()] = static_cast<std::uint32_t>(m_pending.r_kl);
+    m_r[tr.mesh().opposite(h).idx()] = static_cast<std::uint32_t>(m_pending.r_lk);
     m_total = m_total - m_pending_old + static_cast<std::size_t>((std::max)(m_pending.n_kl, 0));
     m_pending_h = halfedge_descriptor();
   }
@@ -303,11 +316,15 @@ class Normal_coordinates : public Intrinsic_triangulation<GeomTraits>::Flip_obse
     m_in_edge_count = m.number_of_edges();
     const std::size_t nv = m.number_of_vertices();
     m_in_offset.assign(nv + 1, 0);
-    m_in_halfedges.assign(m.number_of_halfedges(), Input_halfedge{0, 0, npos, 0});
+    if (m.number_of_halfedges() >= no_face32 || m.number_of_faces() >= no_face32) {
+      if (m_error.empty()) m_error = "the triangulation is too large for 32-bit indices";
+      return;
+    }
+    m_in_halfedges.assign(m.number_of_halfedges(), Compact_halfedge{0, 0, no_face32, 0});
     std::vector<std::size_t> id_of(m.number_of_halfedges(), npos);
     std::size_t next_id = 0;
     for (vertex_descriptor v : m.vertices()) {
-      m_in_offset[v.idx()] = next_id;
+      m_in_offset[v.idx()] = static_cast<std::uint32_t>(next_id);
       if (m.is_isolated(v)) continue;
       // start: at a boundary vertex the outgoing halfedge whose opposite is border
       halfedge_descriptor start = m.opposite(m.halfedge(v));
@@ -319,20 +336,27 @@ class Normal_coordinates : public Intrinsic_triangulation<GeomTraits>::Flip_obse
       halfedge_descriptor h = start;
       std::size_t q = 0;
       do {
-        m_r[h.idx()] = q++;
+        m_r[h.idx()] = static_cast<std::uint32_t>(q++);
         id_of[h.idx()] = next_id;
-        Input_halfedge& ih = m_in_halfedges[next_id++];
+        Compact_halfedge& ih = m_in_halfedges[next_id++];
         ih.target = m.target(h).idx();
         ih.edge = m.edge(h).idx();
-        ih.face = m.is_border(h) ? npos : m.face(h).idx();
+        ih.face = m.is_border(h) ? no_face32 : m.face(h).idx();
         h = m.opposite(m.prev(h)); // next CCW around v
       } while (h != start && q <= m.number_of_halfedges());
     }
-    m_in_offset[nv] = next_id;
+    m_in_offset[nv] = static_cast<std::uint32_t>(next_id);
     m_in_halfedges.resize(next_id);
     for (halfedge_descriptor h : m.halfedges())
       if (id_of[h.idx()] != npos && id_of[m.opposite(h).idx()] != npos)
-        m_in_halfedges[id_of[h.idx()]].opposite = id_of[m.opposite(h).idx()];
+        m_in_halfedges[id_of[h.idx()]].opposite =
+            static_cast<std::uint32_t>(id_of[m.opposite(h).idx()]);
+    m_in_edge_vertices.resize(2 * m.number_of_edges());
+    for (edge_descriptor e : m.edges()) {
+      const std::size_t a = m.source(m.halfedge(e)).idx(), b = m.target(m.halfedge(e)).idx();
+      m_in_edge_vertices[2 * e.idx()] = static_cast<std::uint32_t>((std::min)(a, b));
+      m_in_edge_vertices[2 * e.idx() + 1] = static_cast<std::uint32_t>((std::max)(a, b));
+    }
     m_in_face_vertices.clear();
     m_in_face_vertices.reserve(3 * m.number_of_faces());
     for (face_descriptor f : m.faces())
@@ -344,12 +368,19 @@ class Normal_coordinates : public Intrinsic_triangulation<GeomTraits>::Flip_obse
 
   Triangulation* m_tr;
   std::vector<int> m_n;
-  std::vector<std::size_t> m_r;
+  // 32-bit storage (the public accessors return std::size_t): smaller, so
+  // that the extraction's random accesses stay in cache
+  struct Compact_halfedge {
+    std::uint32_t target, edge, face, opposite;
+  };
+  static constexpr std::uint32_t no_face32 = (std::numeric_limits<std::uint32_t>::max)();
+  std::vector<std::uint32_t> m_r;
   std::size_t m_total = 0;
   std::size_t m_in_edge_count = 0;
-  std::vector<std::size_t> m_in_offset;
-  std::vector<Input_halfedge> m_in_halfedges;
-  std::vector<std::size_t> m_in_face_vertices;
+  std::vector<std::uint32_t> m_in_offset;
+  std::vector<Compact_halfedge> m_in_halfedges;
+  std::vector<std::uint32_t> m_in_face_vertices;
+  std::vector<std::uint32_t> m_in_edge_vertices; // 2 per input edge
   std::string m_error;
   internal::Flipped_normal_coordinates m_pending{};
   std::size_t m_pending_old = 0;
