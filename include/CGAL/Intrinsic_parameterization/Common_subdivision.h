@@ -133,8 +133,8 @@ class Common_subdivision {
     }
     const Crossing_record& c = m_crossings[i - m_stats.input_vertices];
     loc.input_edge = c.input_edge;
-    loc.edge_source = m_edge_source[c.input_edge];
-    loc.edge_target = m_edge_target[c.input_edge];
+    loc.edge_source = m_edge_ends[2 * std::size_t(c.input_edge)];
+    loc.edge_target = m_edge_ends[2 * std::size_t(c.input_edge) + 1];
     loc.edge_parameter = c.edge_parameter;
     loc.intrinsic_edge = c.intrinsic_edge;
     loc.intrinsic_parameter = c.intrinsic_parameter;
@@ -163,19 +163,19 @@ class Common_subdivision {
   Face_index_map intrinsic_face_map() const { return m_intrinsic_face; }
 
   /// Number of input edges (`Normal_coordinates` numbering).
-  std::size_t number_of_input_edges() const { return m_edge_source.size(); }
+  std::size_t number_of_input_edges() const { return m_edge_ends.size() / 2; }
   /// Endpoints (input vertex indices, source < target) of input edge `i`.
-  std::size_t input_edge_source(std::size_t i) const { return m_edge_source[i]; }
-  std::size_t input_edge_target(std::size_t i) const { return m_edge_target[i]; }
+  std::size_t input_edge_source(std::size_t i) const { return m_edge_ends[2 * i]; }
+  std::size_t input_edge_target(std::size_t i) const { return m_edge_ends[2 * i + 1]; }
   /// The subdivision vertices along input edge `i`, from its source to its
   /// target (both included).
   std::vector<vertex_descriptor> input_edge_vertices(std::size_t i) const {
     std::vector<vertex_descriptor> r;
     r.reserve(m_edge_count[i] + 2);
-    r.push_back(vertex_descriptor(static_cast<Mesh::size_type>(m_edge_source[i])));
+    r.push_back(vertex_descriptor(static_cast<Mesh::size_type>(m_edge_ends[2 * i])));
     for (std::size_t k = m_edge_first[i]; k < m_edge_first[i] + m_edge_count[i]; ++k)
       r.push_back(vertex_descriptor(static_cast<Mesh::size_type>(m_edge_walk[k])));
-    r.push_back(vertex_descriptor(static_cast<Mesh::size_type>(m_edge_target[i])));
+    r.push_back(vertex_descriptor(static_cast<Mesh::size_type>(m_edge_ends[2 * i + 1])));
     return r;
   }
   /// The input edges as polylines in UV (empty without UVs): the images of
@@ -203,7 +203,8 @@ class Common_subdivision {
   bool m_has_uv = false;
   UV_map m_uv;
   Face_index_map m_input_face, m_intrinsic_face;
-  std::vector<std::uint32_t> m_edge_source, m_edge_target, m_edge_first, m_edge_count;
+  std::vector<std::uint32_t> m_edge_ends; // source, target (source < target) of each input edge
+  std::vector<std::uint32_t> m_edge_first, m_edge_count;
   std::vector<std::uint32_t> m_edge_walk; // vertex ids of the crossings, edge by edge
   std::vector<Crossing_record> m_crossings;
   /// \endcond
@@ -239,10 +240,15 @@ inline bool subdivision_uv(const No_uv&, std::size_t, double&, double&) {
   return false;
 }
 
-// Strips are unfolded in extended precision: the error of a crossing grows
-// along the strip, and in a thin intrinsic triangle it is amplified by the
-// ratio of its length to its height.
-typedef long double Sub_real;
+// Precision of the unfolded strips. The error of a crossing grows along the
+// strip, and in a thin intrinsic triangle it is amplified by the ratio of its
+// length to its height; measured on the corpus (corpus_sweep, every mesh below
+// 20k faces after Delaunay flipping) and on the repository meshes after
+// random flips, long double changed no error figure of the subdivision
+// (lengths ≤ 1.0e-13, energies ≤ 8.6e-15 relative with either), the errors
+// being those of the flipped intrinsic lengths, while it made the tracing
+// ~20% slower (x87 arithmetic, library square roots).
+typedef double Sub_real;
 struct Sub_v2 {
   Sub_real x, y;
 };
@@ -256,9 +262,10 @@ inline Sub_real sub_dot(Sub_v2 a, Sub_v2 b) {
   return a.x * b.x + a.y * b.y;
 }
 
-// Layout of the triangle with sides l_ij, l_jk, l_ki: i at the origin, j on
-// the positive x axis, k = (x, y) with y > 0 (Kahan's Heron for the height).
-inline Sub_v2 sub_layout(double l_ij, double l_jk, double l_ki) {
+// Apex k of the triangle with sides l_ij, l_jk, l_ki in the frame where i is
+// the origin and j = (1, 0), with y > 0 (Kahan's Heron for the height, one
+// division).
+inline Sub_v2 sub_unit_apex(double l_ij, double l_jk, double l_ki) {
   const Sub_real e = l_ij, b = l_jk, a = l_ki;
   Sub_real s[3] = {e, a, b};
   if (s[0] < s[1]) std::swap(s[0], s[1]);
@@ -266,7 +273,30 @@ inline Sub_v2 sub_layout(double l_ij, double l_jk, double l_ki) {
   if (s[0] < s[1]) std::swap(s[0], s[1]);
   const Sub_real h = (s[0] + (s[1] + s[2])) * (s[2] - (s[0] - s[1])) * (s[2] + (s[0] - s[1])) *
                      (s[0] + (s[1] - s[2]));
-  return {((e - b) * (e + b) + a * a) / (2 * e), h > 0 ? std::sqrt(h) / (2 * e) : Sub_real(0)};
+  const Sub_real r = 1 / (2 * e * e);
+  return {((e - b) * (e + b) + a * a) * r, h > 0 ? std::sqrt(h) * r : Sub_real(0)};
+}
+
+// Whether the points p, q, r (double coordinates) are certainly not
+// collinear: a component of the rounded cross product (q − p) × (r − p)
+// exceeds the bound 4.001·2⁻⁵³·(|a| + |b|) on its rounding error, where a and
+// b are its two rounded products (three roundings each from the exact
+// differences, one for the subtraction); the products must be far from
+// underflow, and an overflow gives NaN, which fails. `zero` is set when
+// all three rounded components are 0.
+inline bool sub_surely_not_collinear(double px, double py, double pz, double qx, double qy,
+                                     double qz, double rx, double ry, double rz, bool& zero) {
+  const double ux = qx - px, uy = qy - py, uz = qz - pz;
+  const double vx = rx - px, vy = ry - py, vz = rz - pz;
+  const double k = 6e-16, tiny = 1e-290;
+  // one component usually decides
+  const double a0 = uy * vz, b0 = uz * vy, c0 = a0 - b0, s0 = std::abs(a0) + std::abs(b0);
+  zero = false;
+  if (std::abs(c0) > k * s0 && s0 > tiny) return true;
+  const double a1 = uz * vx, b1 = ux * vz, c1 = a1 - b1, s1 = std::abs(a1) + std::abs(b1);
+  const double a2 = ux * vy, b2 = uy * vx, c2 = a2 - b2, s2 = std::abs(a2) + std::abs(b2);
+  zero = c0 == 0 && c1 == 0 && c2 == 0;
+  return (std::abs(c1) > k * s1 && s1 > tiny) || (std::abs(c2) > k * s2 && s2 > tiny);
 }
 
 template <class GeomTraits, class TriangleMesh, class VertexPointMap, class UVs>
@@ -274,17 +304,25 @@ class Common_subdivision_builder {
   typedef Intrinsic_triangulation<GeomTraits> Tr;
   typedef Normal_coordinates<GeomTraits> NC;
   typedef typename Tr::Triangle_mesh TM;
+  typedef typename TM::size_type TM_size;
   typedef typename Tr::halfedge_descriptor halfedge_descriptor;
   typedef typename Tr::edge_descriptor edge_descriptor;
   typedef typename Tr::vertex_descriptor vertex_descriptor;
   typedef typename Tr::face_descriptor face_descriptor;
   typedef Common_subdivision::Mesh Out_mesh;
+  typedef Out_mesh::Halfedge_index Out_halfedge;
+  typedef Out_mesh::Vertex_index Out_vertex;
+  typedef Out_mesh::Face_index Out_face;
+  typedef Out_mesh::size_type Out_size;
+  typedef Common_subdivision::Point_3 Point_3;
+  typedef Common_subdivision::Point_2 Point_2;
   static constexpr std::size_t npos = NC::npos;
+  static constexpr std::uint32_t unseen = (std::numeric_limits<std::uint32_t>::max)();
 
   struct Strip_crossing {
-    std::size_t id; // crossing id
-    Sub_v2 a, b;    // unfolded positions of source(x) and target(x)
-    bool forward;   // x == halfedge(edge(x))
+    Sub_v2 a, b;      // unfolded positions of source(x) and target(x)
+    std::uint32_t id; // crossing id
+    bool forward;     // x == halfedge(edge(x))
   };
 
  public:
@@ -298,14 +336,21 @@ class Common_subdivision_builder {
     if (!check_input()) return fail();
     if (!trace_all()) return fail();
     const auto t1 = Clock::now();
-    if (!slice_all()) return fail();
-    const auto t2 = Clock::now();
     if (!place_vertices()) return fail();
+    const auto t2 = Clock::now();
+    if (!slice_all()) return fail();
     const auto t3 = Clock::now();
     Common_subdivision_statistics& st = m_out.m_stats;
+    st.input_vertices = m_nv;
+    st.input_faces = m_nc.number_of_input_faces();
+    st.intrinsic_faces = m_m.number_of_faces();
+    st.crossings = m_total;
+    st.vertices = m_out.m_mesh.number_of_vertices();
+    st.faces = m_out.m_mesh.number_of_faces();
+    st.vertex_ratio = m_nv ? double(st.vertices) / double(m_nv) : 0.0;
     st.seconds_trace = std::chrono::duration<double>(t1 - t0).count();
-    st.seconds_slice = std::chrono::duration<double>(t2 - t1).count();
-    st.seconds_vertices = std::chrono::duration<double>(t3 - t2).count();
+    st.seconds_vertices = std::chrono::duration<double>(t2 - t1).count();
+    st.seconds_slice = std::chrono::duration<double>(t3 - t2).count();
     st.seconds = std::chrono::duration<double>(t3 - t0).count();
   }
 
@@ -326,84 +371,73 @@ class Common_subdivision_builder {
     if (&m_nc.triangulation() != &m_tr)
       return error("the normal coordinates belong to another intrinsic triangulation");
     if (!m_tr.is_valid()) return error("invalid intrinsic triangulation: " + m_tr.error());
+    if (m_m.has_garbage()) // (flips never remove elements)
+      return error("the intrinsic triangulation has removed elements");
     const std::size_t nv = m_tr.number_of_vertices();
     if (m_nc.number_of_input_vertices() != nv)
       return error("the normal coordinates do not match the triangulation's vertices");
+    // crossing slots: edge e owns ids off[e] .. off[e] + n⁺_e - 1, from source(halfedge(e))
+    const std::size_t ne = m_m.number_of_edges();
+    m_off.resize(ne + 1);
+    std::size_t total = 0, kept = 0;
+    for (std::size_t e = 0; e < ne; ++e) {
+      const int n = m_nc.n(edge_descriptor(static_cast<TM_size>(e)));
+      m_off[e] = static_cast<std::uint32_t>(total);
+      kept += n == -1 ? 1 : 0;
+      total += static_cast<std::size_t>(n > 0 ? n : 0);
+      if (total >= (std::numeric_limits<std::uint32_t>::max)() / 8)
+        return error("the common subdivision would be too large for a Surface_mesh");
+    }
+    m_off[ne] = static_cast<std::uint32_t>(total);
+    m_input_edges_in_tr = kept;
+    m_nv = nv;
+    m_total = total;
     // input vertex index = position in vertices(tm)
     if constexpr (Subdivision_is_surface_mesh<TriangleMesh>::value) {
       if (!m_tm.has_garbage())
-        return check_input_with([](typename TriangleMesh::Vertex_index v) {
-          return static_cast<std::size_t>(v.idx());
-        });
+        return check_input_with(
+            [](typename TriangleMesh::Vertex_index v) { return static_cast<std::size_t>(v.idx()); },
+            true);
     }
     typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor in_vertex;
     auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), m_tm);
     std::size_t count = 0;
     for (in_vertex v : vertices(m_tm))
       put(index, v, count++);
-    return check_input_with([&index](in_vertex v) { return get(index, v); });
+    return check_input_with([&index](in_vertex v) { return get(index, v); }, false);
   }
 
+  // `indexed`: TriangleMesh is a Surface_mesh without garbage, whose vertex and
+  // face indices are their positions in vertices(tm) and faces(tm)
   template <class Index>
-  bool check_input_with(const Index& index) {
+  bool check_input_with(const Index& index, bool indexed) {
     typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor in_vertex;
     typedef typename boost::graph_traits<TriangleMesh>::face_descriptor in_face;
     typedef typename boost::property_traits<VertexPointMap>::value_type In_point;
     typedef typename CGAL::Kernel_traits<In_point>::Kernel In_kernel;
     CGAL::Cartesian_converter<In_kernel, Common_subdivision::Kernel> to_out;
-    typedef Common_subdivision::vertex_descriptor V;
-    const std::size_t nv = m_tr.number_of_vertices();
+    const std::size_t nv = m_nv;
     const std::size_t count =
         static_cast<std::size_t>(std::distance(vertices(m_tm).begin(), vertices(m_tm).end()));
     if (count != nv)
       return error("the input mesh has " + std::to_string(count) +
                    " vertices, the intrinsic triangulation " + std::to_string(nv));
-
-    // crossing slots: edge e owns ids off[e] .. off[e] + n⁺_e - 1, from source(halfedge(e))
-    const std::size_t ne = m_m.number_of_edges();
-    m_off.resize(ne + 1);
-    std::size_t total = 0;
-    m_input_edges_in_tr = 0;
-    for (std::size_t e = 0; e < ne; ++e) {
-      m_off[e] = static_cast<std::uint32_t>(total);
-      m_input_edges_in_tr +=
-          m_nc.n(edge_descriptor(static_cast<typename TM::size_type>(e))) == -1 ? 1 : 0;
-      total += static_cast<std::size_t>(
-          m_nc.crossings(edge_descriptor(static_cast<typename TM::size_type>(e))));
-      if (total >= (std::numeric_limits<std::uint32_t>::max)() / 8)
-        return error("the common subdivision would be too large for a Surface_mesh");
-    }
-    m_off[ne] = static_cast<std::uint32_t>(total);
-    m_nv = nv;
-    m_total = total;
     if (!prepare_output()) return false;
 
     // input points, written directly as the first vertices of the result
-    Out_mesh& mesh = m_out.m_mesh;
     for (in_vertex v : vertices(m_tm)) {
       const std::size_t i = index(v);
       const Point_3 p = to_out(get(m_vpm, v));
       if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
         return error("input vertex " + std::to_string(i) + " has a non-finite coordinate");
-      mesh.point(V(static_cast<Out_size>(i))) = p;
+      m_points[i] = p;
     }
     // faces: same order and corners as when the normal coordinates were made;
     // zero-area faces are reported (no layout of them can place crossings)
-    std::size_t f = 0;
     const std::size_t nf = m_nc.number_of_input_faces();
     const typename In_kernel::Collinear_3 collinear;
-    for (in_face fd : faces(m_tm)) {
-      if (f >= nf) return error("the input mesh has more faces than the normal coordinates");
-      std::array<std::size_t, 3> c{{npos, npos, npos}};
-      std::array<In_point, 3> p;
-      int k = 0;
-      for (in_vertex v : CGAL::vertices_around_face(halfedge(fd, m_tm), m_tm)) {
-        if (k == 3) return error("input face " + std::to_string(f) + " is not a triangle");
-        c[k] = index(v);
-        p[k] = get(m_vpm, v);
-        ++k;
-      }
-      if (k != 3) return error("input face " + std::to_string(f) + " is not a triangle");
+    m_input_float_degenerate = false;
+    auto check_face = [&](std::size_t f, const std::size_t* c, const In_point* p) {
       bool same = false;
       for (int r = 0; r < 3 && !same; ++r)
         same = c[0] == m_nc.input_face_vertex(f, r) &&
@@ -412,38 +446,92 @@ class Common_subdivision_builder {
       if (!same)
         return error("input face " + std::to_string(f) +
                      " differs from the mesh the intrinsic triangulation was built from");
-      if (collinear(p[0], p[1], p[2]))
+      bool surely = false, zero = true;
+      if constexpr (std::is_same<typename In_kernel::FT, double>::value)
+        surely = sub_surely_not_collinear(p[0].x(), p[0].y(), p[0].z(), p[1].x(), p[1].y(),
+                                          p[1].z(), p[2].x(), p[2].y(), p[2].z(), zero);
+      if (zero) m_input_float_degenerate = true; // zero_area_faces counted per piece then
+      if (!surely && collinear(p[0], p[1], p[2]))
         return error("input face " + std::to_string(f) + " (vertices " + std::to_string(c[0]) +
                      ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) +
                      ") has zero area: its corners are collinear or coincide, so crossings "
                      "inside it cannot be placed (remove or repair degenerate faces first)");
+      return true;
+    };
+    std::size_t c[3];
+    In_point p[3];
+    if constexpr (Subdivision_is_surface_mesh<TriangleMesh>::value) {
+      if (indexed) {
+        const std::size_t nf_tm = m_tm.number_of_faces();
+        if (nf_tm > nf) return error("the input mesh has more faces than the normal coordinates");
+        if (nf_tm < nf) return error("the input mesh has fewer faces than the normal coordinates");
+        for (std::size_t f = 0; f < nf; ++f) {
+          typedef typename TriangleMesh::Face_index SF;
+          const auto h0 = m_tm.halfedge(SF(static_cast<typename TriangleMesh::size_type>(f)));
+          const auto h1 = m_tm.next(h0), h2 = m_tm.next(h1);
+          if (m_tm.next(h2) != h0)
+            return error("input face " + std::to_string(f) + " is not a triangle");
+          const auto v0 = m_tm.target(h0), v1 = m_tm.target(h1), v2 = m_tm.target(h2);
+          c[0] = v0.idx();
+          c[1] = v1.idx();
+          c[2] = v2.idx();
+          p[0] = get(m_vpm, v0);
+          p[1] = get(m_vpm, v1);
+          p[2] = get(m_vpm, v2);
+          if constexpr (std::is_same<typename In_kernel::FT, double>::value) {
+            // the common case inline: same corners (in some rotation), surely not collinear
+            const std::size_t n0 = m_nc.input_face_vertex(f, 0), n1 = m_nc.input_face_vertex(f, 1),
+                              n2 = m_nc.input_face_vertex(f, 2);
+            bool zero;
+            if (((c[0] == n0 && c[1] == n1 && c[2] == n2) ||
+                 (c[0] == n1 && c[1] == n2 && c[2] == n0) ||
+                 (c[0] == n2 && c[1] == n0 && c[2] == n1)) &&
+                sub_surely_not_collinear(p[0].x(), p[0].y(), p[0].z(), p[1].x(), p[1].y(), p[1].z(),
+                                         p[2].x(), p[2].y(), p[2].z(), zero))
+              continue;
+          }
+          if (!check_face(f, c, p)) return false;
+        }
+        return check_uv();
+      }
+    }
+    std::size_t f = 0;
+    for (in_face fd : faces(m_tm)) {
+      if (f >= nf) return error("the input mesh has more faces than the normal coordinates");
+      int k = 0;
+      for (in_vertex v : CGAL::vertices_around_face(halfedge(fd, m_tm), m_tm)) {
+        if (k == 3) return error("input face " + std::to_string(f) + " is not a triangle");
+        c[k] = index(v);
+        p[k] = get(m_vpm, v);
+        ++k;
+      }
+      if (k != 3) return error("input face " + std::to_string(f) + " is not a triangle");
+      if (!check_face(f, c, p)) return false;
       ++f;
     }
     if (f != nf) return error("the input mesh has fewer faces than the normal coordinates");
-    face_descriptor bad;
-    if (!m_tr.has_valid_triangles(&bad))
-      return error("intrinsic face " + std::to_string(bad.idx()) +
-                   " violates the strict triangle inequality: it cannot be laid out");
+    return check_uv();
+  }
 
-    // UVs of the input vertices, written directly into the result
+  // UVs of the input vertices, written directly into the result
+  bool check_uv() {
     if (m_has_uv) {
       double u, v;
-      for (std::size_t i = 0; i < nv; ++i) {
+      for (std::size_t i = 0; i < m_nv; ++i) {
         if (!subdivision_uv(m_uv, i, u, v))
           return error("the UV array has fewer entries (" + std::to_string(i) + ") than vertices");
         if (!std::isfinite(u) || !std::isfinite(v))
           return error("the UV of vertex " + std::to_string(i) + " is not finite");
-        m_out.m_uv[V(static_cast<Out_size>(i))] = Common_subdivision::Point_2(u, v);
+        m_uvs[i] = Point_2(u, v);
       }
     }
-    m_side.resize(total);
+    m_side.resize(m_total);
     return true;
   }
 
   // Sizes the result from the crossing counts: V + C vertices, E + 3C edges,
   // F + 2C faces (see slice_all()), and creates its property maps.
   bool prepare_output() {
-    typedef Common_subdivision::vertex_descriptor V;
     Common_subdivision& out = m_out;
     Out_mesh& mesh = out.m_mesh;
     mesh.clear();
@@ -457,13 +545,14 @@ class Common_subdivision_builder {
     double u, v;
     m_has_uv = m_nv > 0 && subdivision_uv(m_uv, 0, u, v);
     out.m_has_uv = m_has_uv;
-    if (m_has_uv) out.m_uv = mesh.add_property_map<V, Common_subdivision::Point_2>("v:uv").first;
-    out.m_input_face =
-        mesh.add_property_map<Common_subdivision::face_descriptor, std::size_t>("f:input_face")
-            .first;
-    out.m_intrinsic_face =
-        mesh.add_property_map<Common_subdivision::face_descriptor, std::size_t>("f:intrinsic_face")
-            .first;
+    if (m_has_uv) out.m_uv = mesh.add_property_map<Out_vertex, Point_2>("v:uv").first;
+    out.m_input_face = mesh.add_property_map<Out_face, std::size_t>("f:input_face").first;
+    out.m_intrinsic_face = mesh.add_property_map<Out_face, std::size_t>("f:intrinsic_face").first;
+    // the property arrays are std::vectors: write them through plain pointers
+    m_points = nverts ? &mesh.point(Out_vertex(0)) : nullptr;
+    m_uvs = m_has_uv && nverts ? &out.m_uv[Out_vertex(0)] : nullptr;
+    m_face_input = m_nfaces ? &out.m_input_face[Out_face(0)] : nullptr;
+    m_face_intrinsic = m_nfaces ? &out.m_intrinsic_face[Out_face(0)] : nullptr;
     out.m_stats.input_vertices = m_nv;
     return true;
   }
@@ -475,91 +564,37 @@ class Common_subdivision_builder {
   }
   bool forward(halfedge_descriptor x) const { return x.idx() % 2 == 0; } // x == halfedge(edge(x))
 
-  Sub_v2 layout(halfedge_descriptor g) const {
-    const std::array<double, 3> l = m_tr.face_lengths(g);
-    return sub_layout(l[0], l[1], l[2]);
-  }
-  // apex of face(g) given the unfolded positions of source(g) and target(g)
-  // (pt - ps has the intrinsic length e of g up to rounding: the layout is
-  // scaled by 1 / e rather than normalizing pt - ps, which saves a square root)
-  Sub_v2 apex(halfedge_descriptor g, Sub_v2 ps, Sub_v2 pt, bool& ok) const {
-    const std::array<double, 3> l = m_tr.face_lengths(g);
-    const Sub_v2 L = sub_layout(l[0], l[1], l[2]);
-    const Sub_real inv = Sub_real(1) / Sub_real(l[0]);
-    const Sub_real x = L.x * inv, y = L.y * inv;
-    if (!(l[0] > 0) || !std::isfinite(static_cast<double>(x)) ||
-        !std::isfinite(static_cast<double>(y))) {
-      ok = false;
-      return ps;
-    }
-    const Sub_v2 d = pt - ps;
-    return {ps.x + x * d.x - y * d.y, ps.y + x * d.y + y * d.x};
-  }
-
   // ---------------------------------------------------------------------------
   // Tracing: every input edge not coinciding with an intrinsic edge is traced
   // from its lower-index endpoint, combinatorially.
   bool trace_all() {
     const std::size_t n_in_edges = m_nc.number_of_input_edges();
-    std::vector<std::uint32_t>& es = m_out.m_edge_source;
-    std::vector<std::uint32_t>& et = m_out.m_edge_target;
-    es.resize(n_in_edges);
-    et.resize(n_in_edges);
-    m_out.m_edge_first.assign(n_in_edges, 0);
-    m_out.m_edge_count.assign(n_in_edges, 0); // > 0 once traced
-    m_out.m_edge_walk.clear();
-    m_out.m_edge_walk.reserve(m_total);
-    m_out.m_crossings.resize(m_total);
+    Common_subdivision& out = m_out;
+    out.m_edge_ends.assign(m_nc.input_edge_vertices_data(),
+                           m_nc.input_edge_vertices_data() + 2 * n_in_edges);
+    out.m_edge_first.assign(n_in_edges, 0);
+    out.m_edge_count.assign(n_in_edges, 0); // > 0 once traced
+    out.m_edge_walk.resize(m_total);
+    m_walk = 0;
+    out.m_crossings.resize(m_total);
+    Common_subdivision::Crossing_record* cr = out.m_crossings.data();
     for (std::size_t c = 0; c < m_total; ++c)
-      m_out.m_crossings[c].input_edge = unseen;
-    // endpoints of every input edge, from the input connectivity in memory order
-    // (an intrinsic edge with n = -1 is one of them, by the normal coordinates)
-    for (std::size_t v = 0; v < m_nv; ++v) {
-      const vertex_descriptor vd(static_cast<typename TM::size_type>(v));
-      const std::size_t b = m_nc.input_halfedge_id(vd, 0), d = m_nc.input_degree(vd);
-      for (std::size_t H = b; H < b + d; ++H) {
-        const typename NC::Input_halfedge& ih = m_nc.input_halfedge(H);
-        if (ih.edge >= n_in_edges || ih.target >= m_nv)
-          return error("input halfedge " + std::to_string(H) + " is out of range");
-        if (v < ih.target) {
-          es[ih.edge] = static_cast<std::uint32_t>(v);
-          et[ih.edge] = static_cast<std::uint32_t>(ih.target);
-        }
-      }
-    }
+      cr[c].input_edge = unseen;
     std::size_t traced = 0;
-
     std::vector<Strip_crossing> strip;
-    for (face_descriptor f : m_m.faces()) {
-      halfedge_descriptor h = m_m.halfedge(f);
-      if (m_nc.n(h) <= 0 && m_nc.n(m_m.next(h)) <= 0 && m_nc.n(m_m.prev(h)) <= 0)
-        continue; // no crossed side, no fan
-      Corner_counts cc;
-      if (!m_nc.corner_counts(h, cc))
-        return error("intrinsic face " + std::to_string(f.idx()) +
-                     ": crossing numbers of no arc system");
-      // at most one corner has fans: make it source(h)
-      if (cc.fan[1] > 0)
-        h = m_m.next(h);
-      else if (cc.fan[2] > 0)
-        h = m_m.prev(h);
-      else if (cc.fan[0] == 0)
-        continue;
-      m_nc.corner_counts(h, cc);
-      const vertex_descriptor u = m_m.source(h);
-      const std::size_t du = m_nc.input_degree(u);
-      const std::size_t base = m_nc.roundabout(h) + (m_nc.n(h) == -1 ? 1 : 0);
-      for (int t = 0; t < cc.fan[0]; ++t) {
-        const std::size_t q = (base + t) % du;
-        const std::size_t H = m_nc.input_halfedge_id(u, q);
-        const typename NC::Input_halfedge& ih = m_nc.input_halfedge(H);
-        if (ih.target < u.idx()) continue; // traced from the other end
-        if (m_out.m_edge_count[ih.edge] != 0)
-          return error("input edge " + std::to_string(ih.edge) + " found twice");
-        // the input face right of u->w lies left of the previous CCW input halfedge at u
-        const std::size_t H_right = m_nc.input_halfedge_id(u, (q + du - 1) % du);
-        if (!trace(h, cc, t, H, H_right, strip)) return false;
-        ++traced;
+    strip.reserve(64);
+    // Fans (arcs from a corner across the opposite side; at most one corner of a
+    // face has them) cross that side more often than the two others together:
+    // found from the crossed halfedges alone, in one pass over the edges.
+    const std::size_t ne = m_m.number_of_edges();
+    for (std::size_t e = 0; e < ne; ++e) {
+      if (m_off[e + 1] == m_off[e]) continue; // uncrossed
+      for (int side = 0; side < 2; ++side) {
+        const halfedge_descriptor x(static_cast<TM_size>(2 * e + side));
+        if (m_m.is_border(x)) continue;
+        const halfedge_descriptor s = m_m.prev(x); // leaves the corner opposite x
+        if (m_nc.crossings(x) <= m_nc.crossings(s) + m_nc.crossings(m_m.next(x))) continue;
+        if (!trace_fans(s, strip, traced)) return false;
       }
     }
     if (traced + m_input_edges_in_tr != n_in_edges)
@@ -567,7 +602,6 @@ class Common_subdivision_builder {
           std::to_string(n_in_edges - (std::min)(n_in_edges, traced + m_input_edges_in_tr)) +
           " input edges were not found in the trace (inconsistent normal coordinates)");
     // every slot reached; keep the order along every intrinsic edge (exact from the slots)
-    Common_subdivision::Crossing_record* cr = m_out.m_crossings.data();
     for (std::size_t e = 0; e + 1 < m_off.size(); ++e)
       for (std::size_t c = m_off[e]; c < m_off[e + 1]; ++c) {
         if (cr[c].input_edge == unseen)
@@ -575,43 +609,85 @@ class Common_subdivision_builder {
         cr[c].intrinsic_edge = static_cast<std::uint32_t>(e);
         if (c > m_off[e] && cr[c].intrinsic_parameter < cr[c - 1].intrinsic_parameter) {
           cr[c].intrinsic_parameter = cr[c - 1].intrinsic_parameter;
-          ++m_out.m_stats.clamped_parameters;
+          ++out.m_stats.clamped_parameters;
         }
       }
     return true;
   }
 
-  bool trace(halfedge_descriptor h, const Corner_counts& cc0, int t, std::size_t H,
-             std::size_t H_right, std::vector<Strip_crossing>& strip) {
-    const typename NC::Input_halfedge& ih = m_nc.input_halfedge(H);
-    const vertex_descriptor u = m_m.source(h);
+  // Traces the input edges of the fans at source(s) across the side next(s) of
+  // face(s) (those whose other end has the higher index).
+  bool trace_fans(halfedge_descriptor s, std::vector<Strip_crossing>& strip, std::size_t& traced) {
+    Corner_counts cc;
+    if (!m_nc.corner_counts(s, cc))
+      return error("intrinsic face " + std::to_string(m_m.face(s).idx()) +
+                   ": crossing numbers of no arc system");
+    const std::size_t n_in_edges = m_nc.number_of_input_edges();
+    // (sources as targets of the face's halfedges: their records are at hand)
+    const vertex_descriptor u = m_m.target(m_m.prev(s));
+    const std::size_t du = m_nc.input_degree(u);
+    const std::size_t base = m_nc.roundabout(s) + (m_nc.n(s) == -1 ? 1 : 0);
+    for (int t = 0; t < cc.fan[0]; ++t) {
+      const std::size_t q = wrap(base + static_cast<std::size_t>(t), du);
+      const std::size_t H = m_nc.input_halfedge_id(u, q);
+      const typename NC::Input_halfedge ih = m_nc.input_halfedge(H);
+      if (ih.target < u.idx()) continue; // traced from the other end
+      if (ih.edge >= n_in_edges || ih.target >= m_nv)
+        return error("input halfedge " + std::to_string(H) + " is out of range");
+      if (m_out.m_edge_count[ih.edge] != 0)
+        return error("input edge " + std::to_string(ih.edge) + " found twice");
+      // the input face right of u->w lies left of the previous CCW input halfedge at u
+      const std::size_t H_right = m_nc.input_halfedge_id(u, q == 0 ? du - 1 : q - 1);
+      if (!trace(s, cc, t, ih, H_right, strip)) return false;
+      ++traced;
+    }
+    return true;
+  }
+
+  // i mod d (d > 0) for the indices around a vertex, which rarely exceed d
+  // (cheaper than a division)
+  static std::size_t wrap(std::size_t i, std::size_t d) {
+    if (i < d) return i;
+    i -= d;
+    return i < d ? i : i % d;
+  }
+
+  bool invalid_triangle(halfedge_descriptor g) {
+    return error("intrinsic face " + std::to_string(m_m.face(g).idx()) +
+                 " violates the strict triangle inequality: it cannot be laid out");
+  }
+
+  bool trace(halfedge_descriptor h, const Corner_counts& cc0, int t,
+             const typename NC::Input_halfedge& ih, std::size_t H_right,
+             std::vector<Strip_crossing>& strip) {
+    const vertex_descriptor u = m_m.target(m_m.prev(h));
     const std::size_t w = ih.target;
     const std::size_t H_opp = ih.opposite;
     const std::uint32_t in_edge = static_cast<std::uint32_t>(ih.edge);
-    m_out.m_edge_source[ih.edge] = static_cast<std::uint32_t>(u.idx());
-    m_out.m_edge_target[ih.edge] = static_cast<std::uint32_t>(w);
-    m_out.m_edge_first[ih.edge] = static_cast<std::uint32_t>(m_out.m_edge_walk.size());
-    m_out.m_edge_count[ih.edge] = 0;
+    Common_subdivision& out = m_out;
+    out.m_edge_first[in_edge] = static_cast<std::uint32_t>(m_walk);
+    std::uint32_t* walk = out.m_edge_walk.data();
     // input faces left of the traced halfedge u->w and right of it
     const std::uint32_t face_left = face32(ih.face);
     const std::uint32_t face_right = face32(m_nc.input_halfedge(H_right).face);
-    Common_subdivision::Crossing_record* cr = m_out.m_crossings.data();
+    Common_subdivision::Crossing_record* cr = out.m_crossings.data();
     strip.clear();
 
     // first face (u, a, b): the arc leaves through a->b at slot cut(a) + t from a
-    bool ok = true;
+    const std::array<double, 3> l0 = m_tr.face_lengths(h);
+    if (!is_valid_triangle(l0[0], l0[1], l0[2])) return invalid_triangle(h);
     const Sub_v2 U{0, 0};
-    const Sub_v2 A{m_tr.length(h), 0};
-    const Sub_v2 B = layout(h);
+    const Sub_v2 A{l0[0], 0};
+    const Sub_v2 B0 = sub_unit_apex(l0[0], l0[1], l0[2]);
+    const Sub_v2 B{B0.x * A.x, B0.y * A.x};
     halfedge_descriptor x = m_m.next(h);
     Sub_v2 xs = A, xt = B;
     int px = cc0.cut[1] + t;
     Sub_v2 W{0, 0};
-    const std::size_t max_steps = m_total + 1;
     for (std::size_t step = 0;; ++step) {
       const int nx = m_nc.crossings(x);
-      if (px < 0 || px >= nx || step > max_steps)
-        return error("tracing input edge " + std::to_string(ih.edge) + " from vertex " +
+      if (px < 0 || px >= nx || step > m_total)
+        return error("tracing input edge " + std::to_string(in_edge) + " from vertex " +
                      std::to_string(u.idx()) + " left the slots of intrinsic edge " +
                      std::to_string(x.idx() / 2) + " (inconsistent normal coordinates)");
       const std::size_t id = crossing_id(x, px);
@@ -626,86 +702,120 @@ class Common_subdivision_builder {
         m_side[id] = {{face_left, face_right}};
       else
         m_side[id] = {{face_right, face_left}};
-      m_out.m_edge_walk.push_back(static_cast<std::uint32_t>(m_nv + id));
-      ++m_out.m_edge_count[ih.edge];
-      strip.push_back({id, xs, xt, forward(x)});
+      walk[m_walk++] = static_cast<std::uint32_t>(m_nv + id); // each slot once: < m_total
+      strip.push_back({xs, xt, static_cast<std::uint32_t>(id), forward(x)});
       if (m_m.is_border(g))
-        return error("tracing input edge " + std::to_string(ih.edge) +
+        return error("tracing input edge " + std::to_string(in_edge) +
                      " reached the border at intrinsic edge " + std::to_string(x.idx() / 2));
       const int p = nx - 1 - px; // slot from source(g)
       const Sub_v2 gs = xt, gt = xs;
-      const Sub_v2 C = apex(g, gs, gt, ok);
-      if (!ok)
+      // apex of face(g) from the unfolded source and target of g (gt - gs has the
+      // intrinsic length of g up to rounding)
+      const std::array<double, 3> l = m_tr.face_lengths(g);
+      if (!is_valid_triangle(l[0], l[1], l[2])) return invalid_triangle(g);
+      const Sub_v2 L = sub_unit_apex(l[0], l[1], l[2]);
+      const Sub_v2 d = gt - gs;
+      const Sub_v2 C{gs.x + L.x * d.x - L.y * d.y, gs.y + L.x * d.y + L.y * d.x};
+      if (!std::isfinite(static_cast<double>(C.x)) || !std::isfinite(static_cast<double>(C.y)))
         return error("intrinsic face " + std::to_string(m_m.face(g).idx()) +
-                     " could not be laid out while tracing input edge " + std::to_string(ih.edge));
+                     " could not be laid out while tracing input edge " + std::to_string(in_edge));
+      const halfedge_descriptor gn = m_m.next(g), gp = m_m.next(gn);
       Corner_counts cc;
-      if (!m_nc.corner_counts(g, cc))
+      if (!internal::corner_counts(nx, m_nc.n(gn), m_nc.n(gp), cc))
         return error("intrinsic face " + std::to_string(m_m.face(g).idx()) +
                      ": crossing numbers of no arc system");
       const int cA = cc.cut[0], eC = cc.fan[2];
       if (p < cA) { // cut corner source(g): leave through apex -> source(g)
-        x = m_m.prev(g);
+        x = gp;
         px = m_nc.crossings(x) - 1 - p;
         xs = C;
         xt = gs;
       } else if (p >= cA + eC) { // cut corner target(g): leave through target(g) -> apex
-        x = m_m.next(g);
+        x = gn;
         px = nx - 1 - p;
         xs = gt;
         xt = C;
-      } else {                                      // end at the apex
-        const halfedge_descriptor ca = m_m.prev(g); // apex -> source(g)
-        const vertex_descriptor c = m_m.source(ca);
+      } else {                             // end at the apex
+        const halfedge_descriptor ca = gp; // apex -> source(g)
+        const vertex_descriptor c = m_m.target(gn);
         const std::size_t dc = m_nc.input_degree(c);
-        const std::size_t q =
-            (m_nc.roundabout(ca) + (m_nc.n(ca) == -1 ? 1 : 0) + static_cast<std::size_t>(p - cA)) %
-            dc;
+        const std::size_t q = wrap(m_nc.roundabout(ca) + (m_nc.n(ca) == -1 ? 1 : 0) +
+                                       static_cast<std::size_t>(p - cA),
+                                   dc);
         if (c.idx() != w || m_nc.input_halfedge_id(c, q) != H_opp)
-          return error("tracing input edge " + std::to_string(ih.edge) + " from vertex " +
+          return error("tracing input edge " + std::to_string(in_edge) + " from vertex " +
                        std::to_string(u.idx()) + " ended at vertex " + std::to_string(c.idx()) +
                        " instead of " + std::to_string(w) + " (inconsistent normal coordinates)");
         W = C;
         break;
       }
     }
+    out.m_edge_count[in_edge] = static_cast<std::uint32_t>(strip.size());
     // geometry: intersect the straight segment U W with every crossed edge
     const Sub_v2 UW = W - U;
     const Sub_real len2 = sub_dot(UW, UW);
-    const Point_3& p_u = m_out.m_mesh.point(Common_subdivision::vertex_descriptor(u.idx()));
-    const Point_3& p_w =
-        m_out.m_mesh.point(Common_subdivision::vertex_descriptor(static_cast<Out_size>(w)));
+    const Point_3& p_u = m_points[u.idx()];
+    const Point_3& p_w = m_points[w];
     const double L3 = std::sqrt(CGAL::to_double(CGAL::squared_distance(p_u, p_w)));
     if (!(len2 > 0) || !std::isfinite(static_cast<double>(len2)))
-      return error("input edge " + std::to_string(ih.edge) + " unfolds to a degenerate segment");
-    const double unfold_err = std::abs(static_cast<double>(std::sqrt(len2)) - L3) / L3;
-    if (unfold_err > m_out.m_stats.max_unfolding_error)
-      m_out.m_stats.max_unfolding_error = unfold_err;
+      return error("input edge " + std::to_string(in_edge) + " unfolds to a degenerate segment");
+    const double unfold_err = std::abs(std::sqrt(static_cast<double>(len2)) - L3) / L3;
+    if (unfold_err > out.m_stats.max_unfolding_error) out.m_stats.max_unfolding_error = unfold_err;
+    const Sub_real inv_len2 = 1 / len2;
     Sub_real s_prev = 0;
     for (const Strip_crossing& sc : strip) {
       const Sub_real da = sub_cross(UW, sc.a - U), db = sub_cross(UW, sc.b - U);
       Sub_real tx;
-      const Sub_real den = da - db;
       if ((da > 0 && db < 0) || (da < 0 && db > 0)) {
-        tx = da / den;
+        tx = da / (da - db);
       } else { // not transversal in floating point: take the nearer endpoint
         tx = std::abs(da) <= std::abs(db) ? 0.0 : 1.0;
-        ++m_out.m_stats.clamped_parameters;
+        ++out.m_stats.clamped_parameters;
       }
       if (!(tx >= 0)) tx = 0;
       if (!(tx <= 1)) tx = 1;
       const Sub_v2 X{sc.a.x + tx * (sc.b.x - sc.a.x), sc.a.y + tx * (sc.b.y - sc.a.y)};
-      Sub_real s = sub_dot(X - U, UW) / len2;
+      Sub_real s = sub_dot(X - U, UW) * inv_len2;
       if (!(s >= s_prev)) {
-        if (s < s_prev) ++m_out.m_stats.clamped_parameters;
+        if (s < s_prev) ++out.m_stats.clamped_parameters;
         s = s_prev;
       }
       if (!(s <= 1)) {
         s = 1;
-        ++m_out.m_stats.clamped_parameters;
+        ++out.m_stats.clamped_parameters;
       }
       s_prev = s;
       cr[sc.id].edge_parameter = static_cast<double>(s);
       cr[sc.id].intrinsic_parameter = static_cast<double>(sc.forward ? tx : 1 - tx);
+    }
+    return true;
+  }
+
+  // ---------------------------------------------------------------------------
+  // Vertex data of the crossings: 3D along the input edge, UV along the
+  // intrinsic edge (the input vertices were written by check_input()).
+  bool place_vertices() {
+    const Common_subdivision::Crossing_record* cr = m_out.m_crossings.data();
+    const std::uint32_t* ends = m_out.m_edge_ends.data();
+    Point_3* P = m_points;
+    for (std::size_t c = 0; c < m_total; ++c) {
+      const std::uint32_t in_e = cr[c].input_edge;
+      const double s = cr[c].edge_parameter;
+      const Point_3& pa = P[ends[2 * in_e]];
+      const Point_3& pb = P[ends[2 * in_e + 1]];
+      const Point_3 p(pa.x() + s * (pb.x() - pa.x()), pa.y() + s * (pb.y() - pa.y()),
+                      pa.z() + s * (pb.z() - pa.z()));
+      if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+        return error("crossing on intrinsic edge " + std::to_string(cr[c].intrinsic_edge) +
+                     " got a non-finite position");
+      P[m_nv + c] = p;
+      if (m_has_uv) {
+        const halfedge_descriptor h(static_cast<TM_size>(2 * cr[c].intrinsic_edge));
+        const Point_2& a = m_uvs[m_m.source(h).idx()];
+        const Point_2& b = m_uvs[m_m.target(h).idx()];
+        const double t = cr[c].intrinsic_parameter;
+        m_uvs[m_nv + c] = Point_2(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y()));
+      }
     }
     return true;
   }
@@ -719,9 +829,6 @@ class Common_subdivision_builder {
   // intrinsic edge, then, per intrinsic face, its n⁺_ab + n⁺_bc + n⁺_ca inner
   // edges (the arcs of input edges first, then the fan diagonals of pieces).
 
-  typedef Out_mesh::Halfedge_index Out_halfedge;
-  typedef Out_mesh::size_type Out_size;
-
   // subdivision vertex at slot k (from source(x)) of the side x
   std::uint32_t pt(halfedge_descriptor x, int k) const {
     return static_cast<std::uint32_t>(m_nv + crossing_id(x, k));
@@ -733,11 +840,16 @@ class Common_subdivision_builder {
     const std::size_t id = e + m_off[e] + static_cast<std::size_t>(forward(x) ? s : n - s);
     return static_cast<std::uint32_t>(2 * id + (forward(x) ? 0 : 1));
   }
+  // the same for an uncrossed side (its only segment)
+  std::uint32_t seg0(halfedge_descriptor x) const {
+    const std::size_t e = x.idx() / 2;
+    return static_cast<std::uint32_t>(2 * (e + m_off[e]) + x.idx() % 2);
+  }
 
   // input face containing segment s (0..n⁺) of side x, counted from source(x)
   std::size_t segment_face(halfedge_descriptor x, int s) const {
     const int n = m_nc.n(x);
-    const vertex_descriptor a = m_m.source(x);
+    const vertex_descriptor a = m_m.target(m_m.prev(x));
     if (n == -1) { // x is an input halfedge (else inconsistent coordinates: no face)
       const typename NC::Input_halfedge& ih =
           m_nc.input_halfedge(m_nc.input_halfedge_id(a, m_nc.roundabout(x)));
@@ -760,6 +872,37 @@ class Common_subdivision_builder {
     return f == npos ? unseen : static_cast<std::uint32_t>(f);
   }
 
+  // One triangle of the result: halfedges h0 (a -> b), h1 (b -> c), h2 (c -> a).
+  void triangle(std::uint32_t h0, std::uint32_t h1, std::uint32_t h2, std::uint32_t a,
+                std::uint32_t b, std::uint32_t c, std::size_t in_face, std::size_t f,
+                bool test_area) {
+    Out_mesh& mesh = m_out.m_mesh;
+    const std::size_t k = m_next_face++;
+    const Out_face fd(static_cast<Out_size>(k));
+    const Out_halfedge g0(h0), g1(h1), g2(h2);
+    mesh.set_halfedge(fd, g0);
+    mesh.set_face(g0, fd);
+    mesh.set_face(g1, fd);
+    mesh.set_face(g2, fd);
+    mesh.set_next(g0, g1);
+    mesh.set_next(g1, g2);
+    mesh.set_next(g2, g0);
+    mesh.set_target(g0, Out_vertex(static_cast<Out_size>(b)));
+    mesh.set_target(g1, Out_vertex(static_cast<Out_size>(c)));
+    mesh.set_target(g2, Out_vertex(static_cast<Out_size>(a)));
+    m_face_input[k] = in_face;
+    m_face_intrinsic[k] = f;
+    if (test_area) {
+      const Point_3& p = m_points[a];
+      const Point_3& q = m_points[b];
+      const Point_3& r = m_points[c];
+      const double ux = q.x() - p.x(), uy = q.y() - p.y(), uz = q.z() - p.z();
+      const double vx = r.x() - p.x(), vy = r.y() - p.y(), vz = r.z() - p.z();
+      const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+      if (!(cx * cx + cy * cy + cz * cz > 0)) ++m_out.m_stats.zero_area_faces;
+    }
+  }
+
   // A convex piece: vertices pv[0..m) and the halfedges pe[i] from pv[i] to
   // pv[i + 1]; it lies in the input face of segment s of side x.
   bool piece(const std::uint32_t* pv, const std::uint32_t* pe, int m, halfedge_descriptor x, int s,
@@ -768,7 +911,6 @@ class Common_subdivision_builder {
     if (in_face == npos)
       return error("intrinsic face " + std::to_string(f) +
                    ": a piece was assigned to the border (inconsistent normal coordinates)");
-    Out_mesh& mesh = m_out.m_mesh;
     std::uint32_t diag_prev = 0; // halfedge p0 -> p_i of the previous fan diagonal
     for (int i = 1; i + 1 < m; ++i) {
       if (m_next_face >= m_nfaces || (i + 2 < m && m_next_inner >= m_inner_end))
@@ -784,43 +926,45 @@ class Common_subdivision_builder {
         e2 = d + 1;
         diag_prev = d;
       }
-      const Out_mesh::Face_index fd(static_cast<Out_size>(m_next_face++));
-      const Out_halfedge h0(e0), h1(e1), h2(e2);
-      mesh.set_halfedge(fd, h0);
-      mesh.set_face(h0, fd);
-      mesh.set_face(h1, fd);
-      mesh.set_face(h2, fd);
-      mesh.set_next(h0, h1);
-      mesh.set_next(h1, h2);
-      mesh.set_next(h2, h0);
-      typedef Common_subdivision::vertex_descriptor V;
-      mesh.set_target(h0, V(static_cast<Out_size>(pv[i])));
-      mesh.set_target(h1, V(static_cast<Out_size>(pv[i + 1])));
-      mesh.set_target(h2, V(static_cast<Out_size>(pv[0])));
-      m_out.m_input_face[fd] = in_face;
-      m_out.m_intrinsic_face[fd] = f;
+      triangle(e0, e1, e2, pv[0], pv[i], pv[i + 1], in_face, f, true);
     }
     return true;
   }
 
   bool slice_all() {
-    typedef Common_subdivision::vertex_descriptor V;
     Common_subdivision& out = m_out;
     Out_mesh& mesh = out.m_mesh;
     const std::size_t ne = m_m.number_of_edges();
     const std::size_t nedges = ne + 3 * m_total;
     m_next_face = 0;
     m_next_inner = ne + m_total;
-    for (face_descriptor f : m_m.faces()) {
+    out.m_stats.zero_area_faces = 0;
+    const std::size_t nf = m_m.number_of_faces();
+    for (std::size_t fi = 0; fi < nf; ++fi) {
+      const face_descriptor f(static_cast<TM_size>(fi));
       halfedge_descriptor g = m_m.halfedge(f);
+      const halfedge_descriptor g0 = g, gn0 = m_m.next(g0), gp0 = m_m.next(gn0);
       {
-        const halfedge_descriptor gn = m_m.next(g), gp = m_m.next(gn);
-        if (m_nc.n(g) <= 0 && m_nc.n(gn) <= 0 && m_nc.n(gp) <= 0) { // one piece: the face
-          const std::uint32_t pv[3] = {m_m.source(g).idx(), m_m.target(g).idx(),
-                                       m_m.target(gn).idx()};
-          const std::uint32_t pe[3] = {seg(g, 0), seg(gn, 0), seg(gp, 0)};
-          m_inner_end = m_next_inner;
-          if (!piece(pv, pe, 3, g, 0, f.idx())) return false;
+        const halfedge_descriptor gn = gn0, gp = gp0;
+        if (m_nc.n(g) <= 0 && m_nc.n(gn) <= 0 && m_nc.n(gp) <= 0) {
+          // one piece, the face, which is an input face: the one of the same index
+          // (with the same first halfedge) unless flips moved it
+          const std::uint32_t A = m_m.target(gp).idx(), B = m_m.target(g).idx(),
+                              C = m_m.target(gn).idx();
+          std::size_t in_face = fi;
+          if (B != m_nc.input_face_vertex(fi, 0) || C != m_nc.input_face_vertex(fi, 1) ||
+              A != m_nc.input_face_vertex(fi, 2)) {
+            in_face = segment_face(g, 0);
+            if (in_face == npos)
+              return error("intrinsic face " + std::to_string(fi) +
+                           ": a piece was assigned to the border (inconsistent normal "
+                           "coordinates)");
+          }
+          if (m_next_face >= m_nfaces)
+            return error("intrinsic face " + std::to_string(fi) +
+                         ": pieces do not match the crossing counts (internal error)");
+          // (the area of an input face was tested in check_input())
+          triangle(seg0(g), seg0(gn), seg0(gp), A, B, C, in_face, fi, m_input_float_degenerate);
           continue;
         }
       }
@@ -828,15 +972,20 @@ class Common_subdivision_builder {
       if (!m_nc.corner_counts(g, cc))
         return error("intrinsic face " + std::to_string(f.idx()) +
                      ": crossing numbers of no arc system");
-      // rotate so that fans, if any, start at the apex
-      if (cc.fan[0] > 0)
-        g = m_m.next(g);
-      else if (cc.fan[1] > 0)
-        g = m_m.prev(g);
-      m_nc.corner_counts(g, cc);
+      // rotate so that fans, if any, start at the apex (corner 2): the corner
+      // counts rotate with the corners
+      const int r = cc.fan[0] > 0 ? 1 : cc.fan[1] > 0 ? 2 : 0;
+      if (r != 0) {
+        g = r == 1 ? m_m.next(g) : m_m.prev(g);
+        const Corner_counts c0 = cc;
+        for (int i = 0; i < 3; ++i) {
+          cc.fan[i] = c0.fan[(i + r) % 3];
+          cc.cut[i] = c0.cut[(i + r) % 3];
+        }
+      }
       m_inner_end =
-          m_next_inner + static_cast<std::size_t>(m_nc.crossings(g) + m_nc.crossings(m_m.next(g)) +
-                                                  m_nc.crossings(m_m.prev(g)));
+          m_next_inner +
+          static_cast<std::size_t>(m_nc.crossings(g0) + m_nc.crossings(gn0) + m_nc.crossings(gp0));
       if (!slice(f.idx(), g, cc)) return false;
       if (m_next_inner != m_inner_end)
         return error("intrinsic face " + std::to_string(f.idx()) +
@@ -844,26 +993,36 @@ class Common_subdivision_builder {
     }
     if (m_next_face != m_nfaces)
       return error("the pieces do not match the crossing counts (internal error)");
-    // border: the border halfedges of the (uncrossed) border edges, in the same cycles
-    // each vertex's halfedge: an incoming one (the border one at a border vertex)
-    for (halfedge_descriptor h : m_m.halfedges()) {
-      const int n = m_nc.crossings(h);
-      const Out_halfedge last(seg(h, n)); // ends at target(h)
-      mesh.set_halfedge(V(static_cast<Out_size>(m_m.target(h).idx())), last);
-      if (forward(h)) // segment k ends at crossing k
-        for (int k = 0; k < n; ++k)
-          mesh.set_halfedge(V(static_cast<Out_size>(pt(h, k))), Out_halfedge(seg(h, k)));
-    }
-    for (halfedge_descriptor h : m_m.halfedges()) {
-      if (!m_m.is_border(h)) continue;
+    // each vertex's halfedge: an incoming one, the border one at a border vertex,
+    // whose border halfedge is linked here (border edges are uncrossed)
+    for (std::size_t v = 0; v < m_nv; ++v) {
+      const vertex_descriptor vd(static_cast<TM_size>(v));
+      halfedge_descriptor h = m_m.halfedge(vd);
+      if (h == TM::null_halfedge()) continue; // isolated (not in a valid triangulation)
+      if (m_tr.is_border(vd) && !m_m.is_border(h))
+        for (halfedge_descriptor k : CGAL::halfedges_around_target(h, m_m))
+          if (m_m.is_border(k)) {
+            h = k;
+            break;
+          }
+      const Out_vertex ov(static_cast<Out_size>(v));
+      if (!m_m.is_border(h)) {
+        mesh.set_halfedge(ov, Out_halfedge(seg(h, m_nc.crossings(h)))); // ends at target(h)
+        continue;
+      }
       if (m_nc.n(h) != -1)
         return error("border edge " + std::to_string(h.idx() / 2) + " is crossed by input edges");
-      const Out_halfedge b(seg(h, 0));
+      const Out_halfedge b(seg0(h));
       mesh.set_face(b, Out_mesh::null_face());
-      mesh.set_target(b, V(static_cast<Out_size>(m_m.target(h).idx())));
-      mesh.set_next(b, Out_halfedge(seg(m_m.next(h), 0)));
-      mesh.set_halfedge(V(static_cast<Out_size>(m_m.target(h).idx())), b);
+      mesh.set_target(b, ov);
+      mesh.set_next(b, Out_halfedge(seg0(m_m.next(h))));
+      mesh.set_halfedge(ov, b);
     }
+    // a crossing's: segment k of halfedge(e) (id e + c) ends at crossing c = off[e] + k
+    const Common_subdivision::Crossing_record* cr = out.m_crossings.data();
+    for (std::size_t c = 0; c < m_total; ++c)
+      mesh.set_halfedge(Out_vertex(static_cast<Out_size>(m_nv + c)),
+                        Out_halfedge(static_cast<Out_size>(2 * (cr[c].intrinsic_edge + c))));
     // every halfedge must now be linked
     for (Out_size i = 0; i < static_cast<Out_size>(2 * nedges); ++i) {
       const Out_halfedge h(i);
@@ -876,7 +1035,7 @@ class Common_subdivision_builder {
 
   bool slice(std::size_t f, halfedge_descriptor g, const Corner_counts& cc) {
     const halfedge_descriptor gn = m_m.next(g), gp = m_m.prev(g);
-    const std::uint32_t A = m_m.source(g).idx(), B = m_m.target(g).idx(), C = m_m.source(gp).idx();
+    const std::uint32_t A = m_m.target(gp).idx(), B = m_m.target(g).idx(), C = m_m.target(gn).idx();
     const int nAB = m_nc.crossings(g), nBC = m_nc.crossings(gn), nCA = m_nc.crossings(gp);
     const int cA = cc.cut[0], cB = cc.cut[1], cC = cc.cut[2], eC = cc.fan[2];
     // inner edge ids of the arcs: corner A, corner B, corner C, fans from C.
@@ -983,61 +1142,6 @@ class Common_subdivision_builder {
     return piece(pv, pe, m, g, cA, f);
   }
 
-  // ---------------------------------------------------------------------------
-  // Vertex data: input vertices, then crossings (3D along the input edge, UV
-  // along the intrinsic edge).
-  bool place_vertices() {
-    typedef Common_subdivision::vertex_descriptor V;
-    Common_subdivision& out = m_out;
-    Out_mesh& mesh = out.m_mesh;
-    const Common_subdivision::Crossing_record* cr = out.m_crossings.data();
-    const std::uint32_t* es = out.m_edge_source.data();
-    const std::uint32_t* et = out.m_edge_target.data();
-    for (std::size_t c = 0; c < m_total; ++c) {
-      const std::uint32_t in_e = cr[c].input_edge;
-      const double s = cr[c].edge_parameter;
-      const Point_3& pa = mesh.point(V(es[in_e]));
-      const Point_3& pb = mesh.point(V(et[in_e]));
-      const Point_3 p(pa.x() + s * (pb.x() - pa.x()), pa.y() + s * (pb.y() - pa.y()),
-                      pa.z() + s * (pb.z() - pa.z()));
-      if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
-        return error("crossing on intrinsic edge " + std::to_string(cr[c].intrinsic_edge) +
-                     " got a non-finite position");
-      const V v(static_cast<Out_size>(m_nv + c));
-      mesh.point(v) = p;
-      if (m_has_uv) {
-        const halfedge_descriptor h = m_m.halfedge(edge_descriptor(cr[c].intrinsic_edge));
-        const Common_subdivision::Point_2& a = out.m_uv[V(m_m.source(h).idx())];
-        const Common_subdivision::Point_2& b = out.m_uv[V(m_m.target(h).idx())];
-        const double t = cr[c].intrinsic_parameter;
-        out.m_uv[v] =
-            Common_subdivision::Point_2(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y()));
-      }
-    }
-    Common_subdivision_statistics& st = out.m_stats;
-    st.zero_area_faces = 0;
-    for (Common_subdivision::face_descriptor f : mesh.faces()) {
-      const Out_halfedge h = mesh.halfedge(f);
-      const Point_3& p = mesh.point(mesh.source(h));
-      const Point_3& q = mesh.point(mesh.target(h));
-      const Point_3& r = mesh.point(mesh.target(mesh.next(h)));
-      const double ux = q.x() - p.x(), uy = q.y() - p.y(), uz = q.z() - p.z();
-      const double vx = r.x() - p.x(), vy = r.y() - p.y(), vz = r.z() - p.z();
-      const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
-      if (!(cx * cx + cy * cy + cz * cz > 0)) ++st.zero_area_faces;
-    }
-    st.input_vertices = m_nv;
-    st.input_faces = m_nc.number_of_input_faces();
-    st.intrinsic_faces = m_m.number_of_faces();
-    st.crossings = m_total;
-    st.vertices = mesh.number_of_vertices();
-    st.faces = mesh.number_of_faces();
-    st.vertex_ratio = m_nv ? double(st.vertices) / double(m_nv) : 0.0;
-    return true;
-  }
-
-  typedef Common_subdivision::Point_3 Point_3;
-
   const TriangleMesh& m_tm;
   VertexPointMap m_vpm;
   const Tr& m_tr;
@@ -1046,14 +1150,21 @@ class Common_subdivision_builder {
   Common_subdivision& m_out;
   const TM& m_m;
 
-  static constexpr std::uint32_t unseen = (std::numeric_limits<std::uint32_t>::max)();
   bool m_has_uv = false;
+  // some input face has a rounded cross product of 0 (its pieces are then tested too)
+  bool m_input_float_degenerate = true;
   std::size_t m_nv = 0, m_total = 0;
+  std::size_t m_walk = 0;              // entries of m_edge_walk written
   std::size_t m_input_edges_in_tr = 0; // intrinsic edges with n = -1
   std::vector<std::uint32_t> m_off;    // per intrinsic edge: its first crossing id
   // per crossing: the input faces on the side of source(halfedge(e)) and of its target
   std::vector<std::array<std::uint32_t, 2>> m_side;
   std::size_t m_nfaces = 0, m_next_face = 0, m_next_inner = 0, m_inner_end = 0;
+  // the result's property arrays
+  Point_3* m_points = nullptr;
+  Point_2* m_uvs = nullptr;
+  std::size_t* m_face_input = nullptr;
+  std::size_t* m_face_intrinsic = nullptr;
 };
 
 } // namespace internal
@@ -1068,9 +1179,10 @@ class Common_subdivision_builder {
 ///
 /// Failures are reported by `Common_subdivision::error()`, never by NaN:
 /// input faces of zero area (collinear or coinciding corners), intrinsic
-/// triangles violating the triangle inequality, a mesh that is not the one
-/// the triangulation was built from, non-finite points or UVs, inconsistent
-/// normal coordinates.
+/// triangles violating the triangle inequality among those crossed by input
+/// edges (the only ones laid out: an uncrossed intrinsic triangle is an input
+/// face and is output as such), a mesh that is not the one the triangulation
+/// was built from, non-finite points or UVs, inconsistent normal coordinates.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` (the input mesh)
 /// \tparam VertexPointMap a readable property map from its vertices to points
