@@ -601,17 +601,15 @@ class Common_subdivision_builder {
       return error(
           std::to_string(n_in_edges - (std::min)(n_in_edges, traced + m_input_edges_in_tr)) +
           " input edges were not found in the trace (inconsistent normal coordinates)");
-    // every slot reached; keep the order along every intrinsic edge (exact from the slots)
+    // every slot reached (each at most once: m_walk counts them); keep the order
+    // along every intrinsic edge crossed more than once (exact from the slots)
+    if (m_walk != m_total) return error("a crossing slot was not reached by any input edge");
     for (std::size_t e = 0; e + 1 < m_off.size(); ++e)
-      for (std::size_t c = m_off[e]; c < m_off[e + 1]; ++c) {
-        if (cr[c].input_edge == unseen)
-          return error("a crossing slot was not reached by any input edge");
-        cr[c].intrinsic_edge = static_cast<std::uint32_t>(e);
-        if (c > m_off[e] && cr[c].intrinsic_parameter < cr[c - 1].intrinsic_parameter) {
+      for (std::size_t c = m_off[e] + 1; c < m_off[e + 1]; ++c)
+        if (cr[c].intrinsic_parameter < cr[c - 1].intrinsic_parameter) {
           cr[c].intrinsic_parameter = cr[c - 1].intrinsic_parameter;
           ++out.m_stats.clamped_parameters;
         }
-      }
     return true;
   }
 
@@ -695,6 +693,7 @@ class Common_subdivision_builder {
         return error("crossing slot " + std::to_string(px) + " of intrinsic edge " +
                      std::to_string(x.idx() / 2) + " reached twice");
       cr[id].input_edge = in_edge;
+      cr[id].intrinsic_edge = static_cast<std::uint32_t>(x.idx() / 2);
       const halfedge_descriptor g = m_m.opposite(x); // the face we enter
       // the input halfedge entering face(halfedge(e)) is u->w if g is that halfedge: its
       // left face lies on the side of source(halfedge(e)) along the edge
