@@ -598,6 +598,31 @@ BOOST_AUTO_TEST_CASE(initial_coordinates) {
   for (auto v : tr.mesh().vertices())
     sum_deg += nc.input_degree(v);
   BOOST_TEST(sum_deg == 2 * sm.number_of_edges());
+  // the captured input connectivity: edge endpoints (source < target), the
+  // input halfedges' targets, edges, faces (npos on the border) and opposites
+  for (auto e : tr.mesh().edges()) {
+    const auto h = tr.mesh().halfedge(e);
+    const std::size_t a = tr.mesh().source(h).idx(), b = tr.mesh().target(h).idx();
+    BOOST_TEST(nc.input_edge_source(e.idx()) == std::min(a, b));
+    BOOST_TEST(nc.input_edge_target(e.idx()) == std::max(a, b));
+  }
+  std::size_t border = 0, border_sm = 0;
+  for (auto h : sm.halfedges())
+    border_sm += sm.is_border(h) ? 1 : 0;
+  for (auto v : tr.mesh().vertices())
+    for (std::size_t q = 0; q < nc.input_degree(v); ++q) {
+      border += nc.input_halfedge(nc.input_halfedge_id(v, q)).face == NC::npos ? 1 : 0;
+      const std::size_t id = nc.input_halfedge_id(v, q);
+      const NC::Input_halfedge ih = nc.input_halfedge(id);
+      BOOST_TEST(nc.input_halfedge_source(id) == v.idx());
+      BOOST_TEST((ih.target == nc.input_edge_source(ih.edge) ||
+                  ih.target == nc.input_edge_target(ih.edge)));
+      BOOST_TEST(nc.input_halfedge(ih.opposite).opposite == id);
+      BOOST_TEST(nc.input_halfedge(ih.opposite).target == v.idx());
+      BOOST_TEST((ih.face == NC::npos || ih.face < nc.number_of_input_faces()));
+    }
+  BOOST_TEST(border == border_sm);
+  BOOST_TEST(border > 0u);
   // stale coordinates (flips the observer did not see) are detected
   Tr tr2(sm);
   NC nc2(tr2);

@@ -473,6 +473,49 @@ BOOST_AUTO_TEST_CASE(zero_area_faces_are_reported) {
   }
 }
 
+// The semi-static collinearity filter of the extraction never certifies
+// exactly collinear points and certifies clearly non-collinear ones.
+BOOST_AUTO_TEST_CASE(collinearity_filter) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> ex(-40, 40), small(-1000, 1000);
+  std::size_t certified = 0;
+  for (int k = 0; k < 100000; ++k) {
+    // exactly collinear: p + i d, p + j d with small integers and a dyadic scale
+    const double s = std::ldexp(1.0, ex(rng));
+    const double px = std::ldexp(double(small(rng)), 20) * s, py = double(small(rng)) * s,
+                 pz = double(small(rng)) * s;
+    const double dx = double(small(rng)) * s, dy = double(small(rng)) * s,
+                 dz = double(small(rng)) * s;
+    const double i = double(small(rng)), j = double(small(rng));
+    bool zero;
+    BOOST_TEST_REQUIRE(!IP::internal::sub_surely_not_collinear(px, py, pz, px + i * dx, py + i * dy,
+                                                               pz + i * dz, px + j * dx,
+                                                               py + j * dy, pz + j * dz, zero));
+    // random triangles (non-degenerate with probability 1) are certified, and
+    // agree with the exact predicate whenever they are
+    const Point_3 a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng)), c(u(rng), u(rng), u(rng));
+    if (IP::internal::sub_surely_not_collinear(a.x(), a.y(), a.z(), b.x(), b.y(), b.z(), c.x(),
+                                               c.y(), c.z(), zero)) {
+      ++certified;
+      BOOST_TEST_REQUIRE(!CGAL::collinear(a, b, c));
+      BOOST_TEST_REQUIRE(!zero);
+    }
+  }
+  BOOST_TEST(certified == 100000u);
+  // nearly collinear: left to the exact predicate or certified correctly
+  for (int k = 0; k < 10000; ++k) {
+    const Point_3 a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng));
+    const double t = u(rng);
+    const Point_3 c(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y()),
+                    a.z() + t * (b.z() - a.z()));
+    bool zero;
+    if (IP::internal::sub_surely_not_collinear(a.x(), a.y(), a.z(), b.x(), b.y(), b.z(), c.x(),
+                                               c.y(), c.z(), zero))
+      BOOST_TEST_REQUIRE(!CGAL::collinear(a, b, c));
+  }
+}
+
 BOOST_AUTO_TEST_CASE(generic_inputs_and_uv_kinds) {
   Mesh sm;
   BOOST_TEST_REQUIRE(CGAL::IO::read_polygon_mesh(repo_mesh("instyx_cathead"), sm));
