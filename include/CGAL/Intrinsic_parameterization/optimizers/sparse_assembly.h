@@ -5,9 +5,10 @@
 // free degrees of freedom (D = 1: one scalar per vertex, e.g. a Laplacian;
 // D = 2: both UV coordinates, e.g. a Hessian from the energy traits). The
 // pattern and, for every face, the position of each of its entries in the
-// compressed value array are computed once; re-assembly is then a zero fill
-// plus a scatter, with no search and no allocation, so that Newton can
-// refactorize with a reused symbolic analysis. Not documented API.
+// compressed value array are computed once, in time linear in their number;
+// re-assembly is then a zero fill plus a scatter, with no search and no
+// allocation, so that Newton can refactorize with a reused symbolic
+// analysis. Not documented API.
 
 #ifndef CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_SPARSE_ASSEMBLY_H
 #define CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_SPARSE_ASSEMBLY_H
@@ -36,77 +37,87 @@ class Face_matrix_assembler {
 
   /// `free_index[D * v + c]` is the row of coordinate c of vertex v, or -1
   /// if that coordinate is fixed; `n_free` rows in all. The free rows must
-  /// be numbered in increasing (v, c) order.
+  /// be numbered in increasing (v, c) order. O(number of entries): the
+  /// corners around each vertex give its column(s) and, through a dense
+  /// row-to-position table filled per column, every face entry's position
+  /// without a search (all buffers are kept for the next call).
   void initialize(const std::vector<Face_data>& faces, const std::vector<int>& free_index,
                   int n_free) {
     m_free = free_index;
     const std::size_t nv = free_index.size() / D;
-    // vertex adjacency (self included) in compressed rows, sorted, unique
-    std::vector<int> start(nv + 1, 0);
+    const std::size_t nf = faces.size();
+    // the corners (3 * face + k) around each vertex, in compressed rows
+    m_corner_start.assign(nv + 1, 0);
     for (const Face_data& f : faces)
-      for (int a = 0; a < 3; ++a)
-        start[f.v[a] + 1] += 2;
+      for (int k = 0; k < 3; ++k)
+        ++m_corner_start[f.v[k] + 1];
     for (std::size_t v = 0; v < nv; ++v)
-      start[v + 1] += start[v] + 1;
-    std::vector<int> adj(start[nv]), fill(start.begin(), start.end() - 1);
-    for (std::size_t v = 0; v < nv; ++v)
-      adj[fill[v]++] = static_cast<int>(v);
-    for (const Face_data& f : faces)
-      for (int a = 0; a < 3; ++a) {
-        adj[fill[f.v[a]]++] = f.v[(a + 1) % 3];
-        adj[fill[f.v[a]]++] = f.v[(a + 2) % 3];
-      }
-    std::vector<int> nb_start(nv + 1, 0);
-    std::size_t out = 0;
-    for (std::size_t v = 0; v < nv; ++v) {
-      std::sort(adj.begin() + start[v], adj.begin() + start[v + 1]);
-      const auto e = std::unique(adj.begin() + start[v], adj.begin() + start[v + 1]);
-      const std::size_t len = static_cast<std::size_t>(e - (adj.begin() + start[v]));
-      if (out != static_cast<std::size_t>(start[v])) // compact in place (out < start[v])
-        std::copy(adj.begin() + start[v], e, adj.begin() + out);
-      nb_start[v] = static_cast<int>(out);
-      out += len;
+      m_corner_start[v + 1] += m_corner_start[v];
+    m_corners.resize(3 * nf);
+    m_cursor.assign(m_corner_start.begin(), m_corner_start.end() - 1);
+    for (std::size_t fi = 0; fi < nf; ++fi)
+      for (int k = 0; k < 3; ++k)
+        m_corners[m_cursor[faces[fi].v[k]]++] = static_cast<int>(3 * fi + k);
+    // the neighbours of each vertex, itself included, sorted
+    m_mark.assign(nv, -1);
+    m_neighbours.clear();
+    m_neighbour_start.resize(nv + 1);
+    std::size_t nnz = 0;
+    for (std::size_t w = 0; w < nv; ++w) {
+      const std::size_t first = m_neighbours.size();
+      m_neighbour_start[w] = static_cast<int>(first);
+      m_mark[w] = static_cast<int>(w);
+      m_neighbours.push_back(static_cast<int>(w));
+      for (int c = m_corner_start[w]; c < m_corner_start[w + 1]; ++c)
+        for (int u : faces[m_corners[c] / 3].v)
+          if (m_mark[u] != static_cast<int>(w)) {
+            m_mark[u] = static_cast<int>(w);
+            m_neighbours.push_back(u);
+          }
+      std::sort(m_neighbours.begin() + first, m_neighbours.end());
+      std::size_t free_rows = 0;
+      for (std::size_t k = first; k < m_neighbours.size(); ++k)
+        for (int c2 = 0; c2 < D; ++c2)
+          free_rows += free_index[D * m_neighbours[k] + c2] >= 0;
+      for (int c = 0; c < D; ++c)
+        nnz += free_index[D * w + c] >= 0 ? free_rows : 0;
     }
-    nb_start[nv] = static_cast<int>(out);
-    // column c of vertex w: rows of the free coordinates of w's neighbours
-    std::vector<int> outer(1, 0), inner;
-    inner.reserve(out * D * D);
+    m_neighbour_start[nv] = static_cast<int>(m_neighbours.size());
+    m_matrix = Sparse_matrix(n_free, n_free);
+    m_matrix.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+    int* outer = m_matrix.outerIndexPtr();
+    int* inner = m_matrix.innerIndexPtr();
+    std::fill(m_matrix.valuePtr(), m_matrix.valuePtr() + nnz, 0.0);
+    m_scatter.assign(nf * N * N, -1);
+    m_diagonal.resize(n_free);
+    m_position.resize(D * nv); // row dof -> position in the current column
+    int col = 0, p = 0;
     for (std::size_t w = 0; w < nv; ++w)
       for (int c = 0; c < D; ++c) {
         if (free_index[D * w + c] < 0) continue;
-        CGAL_precondition(free_index[D * w + c] == static_cast<int>(outer.size()) - 1);
-        for (int k = nb_start[w]; k < nb_start[w + 1]; ++k)
+        CGAL_precondition(free_index[D * w + c] == col);
+        outer[col] = p;
+        for (int k = m_neighbour_start[w]; k < m_neighbour_start[w + 1]; ++k)
           for (int c2 = 0; c2 < D; ++c2) {
-            const int r = free_index[D * adj[k] + c2];
-            if (r >= 0) inner.push_back(r);
+            const int dof = D * m_neighbours[k] + c2;
+            if (free_index[dof] < 0) continue;
+            inner[p] = free_index[dof];
+            m_position[dof] = p++;
           }
-        outer.push_back(static_cast<int>(inner.size()));
-      }
-    CGAL_precondition(static_cast<int>(outer.size()) == n_free + 1);
-    m_matrix = Sparse_matrix(n_free, n_free);
-    m_matrix.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-    std::copy(outer.begin(), outer.end(), m_matrix.outerIndexPtr());
-    std::copy(inner.begin(), inner.end(), m_matrix.innerIndexPtr());
-    std::fill(m_matrix.valuePtr(), m_matrix.valuePtr() + inner.size(), 0.0);
-    const int* po = m_matrix.outerIndexPtr();
-    const int* pi = m_matrix.innerIndexPtr();
-    auto position = [po, pi](int r, int c) {
-      const int* p = std::lower_bound(pi + po[c], pi + po[c + 1], r);
-      return static_cast<int>(p - pi);
-    };
-    m_scatter.assign(faces.size() * N * N, -1);
-    for (std::size_t fi = 0; fi < faces.size(); ++fi)
-      for (int b = 0; b < N; ++b) {
-        const int cb = dof(faces[fi], b);
-        if (cb < 0) continue;
-        for (int a = 0; a < N; ++a) {
-          const int ra = dof(faces[fi], a);
-          if (ra >= 0) m_scatter[fi * N * N + b * N + a] = position(ra, cb);
+        for (int cc = m_corner_start[w]; cc < m_corner_start[w + 1]; ++cc) {
+          const std::size_t fi = static_cast<std::size_t>(m_corners[cc] / 3);
+          const int b = D * (m_corners[cc] % 3) + c;
+          int* s = &m_scatter[fi * N * N + b * N];
+          for (int a = 0; a < N; ++a) {
+            const int dof = D * faces[fi].v[a / D] + a % D;
+            if (free_index[dof] >= 0) s[a] = m_position[dof];
+          }
         }
+        m_diagonal[col] = m_position[D * w + c];
+        ++col;
       }
-    m_diagonal.resize(n_free);
-    for (int i = 0; i < n_free; ++i)
-      m_diagonal[i] = position(i, i);
+    CGAL_precondition(col == n_free);
+    outer[n_free] = p;
   }
 
   void set_zero() { std::fill(values(), values() + m_matrix.nonZeros(), 0.0); }
@@ -161,6 +172,9 @@ class Face_matrix_assembler {
   Sparse_matrix m_matrix;
   std::vector<int> m_scatter;
   std::vector<int> m_diagonal;
+  // initialize()'s buffers
+  std::vector<int> m_corner_start, m_corners, m_cursor, m_mark, m_neighbour_start, m_neighbours,
+      m_position;
 };
 
 /// Scalar gradient operator of a rest triangle: the row vector grad(w) =
