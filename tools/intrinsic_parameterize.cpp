@@ -74,6 +74,7 @@ struct Cli_options {
   unsigned seed = 0;
   std::size_t flip_every = IP::Alternation_options::automatic_flip_every;
   long warm_flip_every = -1; // -1: the library's default
+  double first_flip_decrease = IP::Alternation_options::automatic_first_flip_decrease;
   std::size_t max_outer = IP::Alternation_options().max_outer;
   bool compare_baseline = false;
   int max_iterations = IP::Optimizer_options().max_iterations;
@@ -165,8 +166,12 @@ po::options_description visible_options() {
     ("seed", po::value<std::string>()->value_name("N"), "seed of --order random (default: 0)")
     ("flip-every", po::value<std::string>()->value_name("K"),
      "flip after every K optimizer iterations instead of at convergence (0 = at convergence, "
-     "the paper's Algorithm 1; default: 3 for symmetric-dirichlet, 10 for arap, 0 for "
+     "the paper's Algorithm 1; default: 1 for symmetric-dirichlet, 10 for arap, 0 for "
      "harmonic and conformal)")
+    ("first-flip-decrease", po::value<std::string>()->value_name("D"),
+     "with --flip-every K > 0, start flipping once an optimizer iteration lowers the energy "
+     "by at most the fraction D of it (0 = from the first iteration; default: 0.1 for "
+     "symmetric-dirichlet, 1e-4 for arap)")
     ("warm-flip-every", po::value<std::string>()->value_name("K"),
      "after the first converged position step, re-optimize K iterations between flip passes "
      "(0 = to convergence, the paper's Algorithm 1)")
@@ -260,6 +265,9 @@ Cli_options parse_command_line(int argc, char** argv, bool& help) {
   if (vm.count("flip-every"))
     o.flip_every = static_cast<std::size_t>(
         parse_unsigned("flip-every", vm["flip-every"].as<std::string>(), 0, 1000000000ull));
+  if (vm.count("first-flip-decrease"))
+    o.first_flip_decrease =
+        parse_nonnegative("first-flip-decrease", vm["first-flip-decrease"].as<std::string>());
   if (vm.count("max-outer"))
     o.max_outer = static_cast<std::size_t>(
         parse_unsigned("max-outer", vm["max-outer"].as<std::string>(), 1, 1000000000ull));
@@ -270,7 +278,7 @@ Cli_options parse_command_line(int argc, char** argv, bool& help) {
   if (vm.count("tolerance"))
     o.tolerance = parse_nonnegative("tolerance", vm["tolerance"].as<std::string>());
   if (!o.flips)
-    for (const char* name : {"order", "seed", "flip-every", "max-outer"})
+    for (const char* name : {"order", "seed", "flip-every", "first-flip-decrease", "max-outer"})
       if (vm.count(name)) o.ignored.push_back(std::string("--") + name);
   o.compare_baseline = vm.count("compare-baseline") > 0;
   o.allow_degenerate = vm.count("allow-degenerate") > 0;
@@ -305,6 +313,7 @@ IP::Parameterization_options make_options(const Cli_options& cli) {
   if (cli.init_given) o.set_initial_triangulation(cli.init); // also turns the shortcut off
   o.set_flip_order(cli.order).set_seed(cli.seed).set_flip_every(cli.flip_every);
   if (cli.warm_flip_every >= 0) o.set_warm_flip_every(static_cast<std::size_t>(cli.warm_flip_every));
+  o.alternation.first_flip_decrease = cli.first_flip_decrease;
   o.set_max_outer_iterations(cli.max_outer);
   o.optimizer.max_iterations = cli.max_iterations;
   o.optimizer.relative_energy_tolerance = cli.tolerance;
@@ -395,6 +404,9 @@ std::string stats_json(const Run_context& ctx, const IP::Parameterization_option
       IP::resolved_flip_every(opt.alternation, Energy::default_optimizer);
   j.member("flip_every", flip_every);
   j.member("warm_flip_every", opt.alternation.warm_flip_every);
+  j.member("first_flip_decrease", flip_every > 0 ? IP::resolved_first_flip_decrease(
+                                                       opt.alternation, Energy::default_optimizer)
+                                                 : 0.0);
   j.member("max_outer", IP::resolved_max_outer(opt.alternation, flip_every));
   j.member("max_iterations", opt.optimizer.max_iterations);
   j.member("tolerance", opt.optimizer.relative_energy_tolerance);

@@ -96,6 +96,8 @@ ip_cli_expect(usage_zero_max_outer EXPECT 2 STDERR "--max-outer expects an integ
               ARGS ${_ip_cli_mesh} --output @OUT@ --max-outer 0)
 ip_cli_expect(usage_bad_tolerance EXPECT 2 STDERR "--tolerance expects"
               ARGS ${_ip_cli_mesh} --output @OUT@ --tolerance nan)
+ip_cli_expect(usage_bad_first_flip_decrease EXPECT 2 STDERR "--first-flip-decrease expects"
+              ARGS ${_ip_cli_mesh} --output @OUT@ --first-flip-decrease nan)
 ip_cli_expect(usage_two_meshes EXPECT 2 STDERR "expected one input mesh"
               ARGS ${_ip_cli_mesh} ${_ip_cli_mesh} --output @OUT@)
 
@@ -174,6 +176,8 @@ ip_cli_check(symmetric-dirichlet_random NO_WORSE
              ARGS ${_ip_cli_mesh} --order random --seed 7 --compare-baseline --quiet)
 ip_cli_check(arap_flip_every
              ARGS ${_ip_cli_mesh} --energy arap --flip-every 5 --max-outer 50 --quiet)
+ip_cli_check(symmetric-dirichlet_flips_from_the_start NO_WORSE
+             ARGS ${_ip_cli_mesh} --flip-every 2 --first-flip-decrease 0 --compare-baseline --quiet)
 ip_cli_check(harmonic_init_input NO_WORSE
              ARGS ${_ip_cli_mesh} --energy harmonic --init input --compare-baseline --quiet)
 ip_cli_check(arap_init_delaunay

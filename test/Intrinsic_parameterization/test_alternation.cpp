@@ -211,6 +211,32 @@ BOOST_AUTO_TEST_CASE(flip_every_k_iterations) {
   BOOST_TEST(r.alternation.iterations.back().positions_converged);
 }
 
+// The default schedule of the iterative energies: flips start once an
+// iteration lowers the energy by at most first_flip_decrease (the first step
+// runs several iterations from Tutte's embedding), then come every K; with
+// first_flip_decrease 0 they start after the first K iterations.
+BOOST_AUTO_TEST_CASE(first_flip_decrease_delays_the_first_flips) {
+  const Mesh mesh = ip_test::load(ip_test::repo_mesh("optcuts_cat"));
+  const auto delayed = run<IP::Symmetric_Dirichlet_energy>(mesh, true);
+  IP::Parameterization_options at_once;
+  at_once.set_first_flip_decrease(0);
+  const auto early = run<IP::Symmetric_Dirichlet_energy>(mesh, true, at_once);
+  for (const auto* r : {&delayed, &early}) {
+    BOOST_TEST_REQUIRE(r->ok(), r->message);
+    check_records_monotone<IP::Symmetric_Dirichlet_energy>(*r, "first_flip_decrease");
+    BOOST_TEST(r->inverted_triangles == 0u);
+    BOOST_TEST(r->alternation.iterations.back().positions_converged);
+    BOOST_TEST(r->alternation.total_flips > 0u);
+  }
+  const auto& first = delayed.alternation.iterations.front();
+  BOOST_TEST(first.position_iterations > 1u);
+  BOOST_TEST(!first.positions_converged);
+  BOOST_TEST(early.alternation.iterations.front().position_iterations ==
+             IP::default_flip_every(IP::Optimizer_kind::Newton));
+  // both reach a comparable fixed point
+  BOOST_TEST(std::abs(delayed.energy / early.energy - 1) < 1e-2);
+}
+
 // Without flips, the interleaved schedule of the iterative energies does not
 // apply: the baseline is one position step to convergence.
 BOOST_AUTO_TEST_CASE(positions_only_is_one_converged_step) {

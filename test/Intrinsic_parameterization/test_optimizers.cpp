@@ -631,6 +631,107 @@ BOOST_AUTO_TEST_CASE(sparse_spd_solver_analyze_once_factorize_many) {
   }
 }
 
+// Face_matrix_assembler: the linear-time pattern and scatter give the same
+// matrix as a dense sum of the local matrices, with and without fixed rows,
+// and the rows of every column are sorted.
+template <int D>
+void check_assembler_against_dense(const Tr& tr, unsigned seed) {
+  const std::vector<IP::internal::Face_data> faces = IP::internal::face_data(tr);
+  const int nd = D * static_cast<int>(tr.number_of_vertices());
+  std::mt19937 rng(seed);
+  std::vector<int> free_index(nd, -1);
+  int n_free = 0;
+  for (int i = 0; i < nd; ++i)
+    if (rng() % 7 != 0) free_index[i] = n_free++; // about one in seven fixed
+  IP::internal::Face_matrix_assembler<D> A;
+  A.initialize(faces, free_index, n_free);
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n_free, n_free);
+  std::uniform_real_distribution<double> value(-1, 1);
+  typedef typename IP::internal::Face_matrix_assembler<D>::Local_matrix Local;
+  for (std::size_t fi = 0; fi < faces.size(); ++fi) {
+    Local K;
+    for (int b = 0; b < K.cols(); ++b)
+      for (int a = 0; a < K.rows(); ++a)
+        K(a, b) = value(rng);
+    A.add(fi, K);
+    for (int b = 0; b < K.cols(); ++b)
+      for (int a = 0; a < K.rows(); ++a) {
+        const int r = A.dof(faces[fi], a), c = A.dof(faces[fi], b);
+        if (r >= 0 && c >= 0) dense(r, c) += K(a, b);
+      }
+  }
+  const IP::Sparse_matrix& S = A.matrix();
+  BOOST_TEST(S.rows() == n_free);
+  BOOST_TEST((Eigen::MatrixXd(S) - dense).cwiseAbs().maxCoeff() <= 1e-12);
+  for (int c = 0; c < S.outerSize(); ++c)
+    for (int p = S.outerIndexPtr()[c] + 1; p < S.outerIndexPtr()[c + 1]; ++p)
+      BOOST_TEST_REQUIRE(S.innerIndexPtr()[p - 1] < S.innerIndexPtr()[p]);
+  for (int i = 0; i < n_free; ++i)
+    BOOST_TEST_REQUIRE(A.diagonal(i) == dense(i, i));
+}
+BOOST_AUTO_TEST_CASE(face_matrix_assembler_matches_dense_sum) {
+  for (const char* name : {"cgal_nefertiti", "instyx_hemisphere_small"}) {
+    const Tr tr(load(repo_path(name)));
+    check_assembler_against_dense<1>(tr, 1);
+    check_assembler_against_dense<2>(tr, 2);
+  }
+}
+
+// The two computed orderings (AMD and nested dissection) both give a
+// factorization that solves the system.
+BOOST_AUTO_TEST_CASE(sparse_spd_solver_orderings) {
+  const Tr tr(load(repo_path("cgal_nefertiti")));
+  const std::vector<IP::internal::Face_data> faces = IP::internal::face_data(tr);
+  const int n = static_cast<int>(tr.number_of_vertices());
+  std::vector<int> free_index(n);
+  for (int i = 0; i < n; ++i)
+    free_index[i] = i;
+  IP::internal::Face_matrix_assembler<1> A;
+  A.initialize(faces, free_index, n);
+  for (std::size_t fi = 0; fi < faces.size(); ++fi)
+    A.add(fi, IP::internal::cotan_stiffness(faces[fi].rest));
+  A.add_to_diagonal(1e-3); // SPD
+  for (bool nd : {false, true}) {
+    IP::Sparse_spd_solver solver(IP::Linear_solver::Automatic, true);
+    BOOST_REQUIRE(solver.analyze_pattern(A.matrix(), nd));
+    BOOST_REQUIRE(solver.factorize(A.matrix()));
+    const Eigen::MatrixXd B = Eigen::MatrixXd::Random(n, 1);
+    Eigen::MatrixXd X;
+    BOOST_REQUIRE(solver.solve(B, X));
+    BOOST_TEST((A.matrix() * X - B).norm() < 1e-9 * B.norm(), "nested dissection " << nd);
+  }
+}
+
+// pause_relative_decrease: the optimizer returns after the first iteration
+// whose decrease is at most that fraction of the energy (neither converged
+// nor capped), and continuing from there reaches the converged energy.
+template <class Energy>
+void check_pause(double pause) {
+  const Tr tr(load(repo_path("optcuts_cat")));
+  IP::UV_map uv;
+  const IP::Optimizer_result r = IP::optimize_positions(
+      Energy(), tr, uv, IP::Optimizer_options().set_pause_relative_decrease(pause));
+  BOOST_TEST_REQUIRE(r.ok(), r.message);
+  BOOST_TEST(!r.converged);
+  BOOST_TEST(!r.hit_iteration_cap);
+  const std::vector<double>& h = r.energy_history;
+  BOOST_TEST_REQUIRE(h.size() >= 2u);
+  for (std::size_t k = 1; k + 1 < h.size(); ++k)
+    BOOST_TEST(h[k - 1] - h[k] > pause * std::abs(h[k]), Energy::name() << " iteration " << k);
+  BOOST_TEST(h[h.size() - 2] - h.back() <= pause * std::abs(h.back()));
+  IP::UV_map full;
+  const IP::Optimizer_result f = IP::optimize_positions(Energy(), tr, full);
+  const IP::Optimizer_result c = IP::optimize_positions(Energy(), tr, uv);
+  BOOST_TEST_REQUIRE(f.ok());
+  BOOST_TEST_REQUIRE(c.ok());
+  BOOST_TEST(c.converged);
+  BOOST_TEST(std::abs(c.energy - f.energy) <= 1e-5 * f.energy, c.energy << " vs " << f.energy);
+}
+BOOST_AUTO_TEST_CASE(pause_relative_decrease) {
+  check_pause<IP::Symmetric_Dirichlet_energy>(0.1);
+  check_pause<IP::ARAP_energy>(1e-3);
+}
+
 // ---------------------------------------------------------------------------
 // bad or degenerate input: error codes naming the element, never NaN
 

@@ -62,6 +62,14 @@ struct Alternation_options {
   /// flips, which reaches the same kind of fixed point with far fewer inner
   /// iterations. Ignored for direct (quadratic) solvers.
   std::size_t warm_flip_every = 0;
+  /// With `flip_every` K > 0: the first position step runs (without an
+  /// iteration budget) until an iteration lowers the energy by at most this
+  /// fraction of it, and only then do flip passes start, every K
+  /// iterations: flips made during the first large steps from the initial
+  /// map are mostly undone later. 0: flips from the first K iterations on.
+  /// `automatic_first_flip_decrease` (default):
+  /// `default_first_flip_decrease()` of the energy's optimizer.
+  double first_flip_decrease = automatic_first_flip_decrease;
   /// Stop when a whole outer iteration (flip pass + re-optimization) lowered
   /// the energy by at most this fraction of it: flips whose gains are at the
   /// level of the optimizer's own tolerance cannot change the result, and
@@ -76,27 +84,59 @@ struct Alternation_options {
   std::size_t max_outer = 0;
 
   static constexpr std::size_t automatic_flip_every = static_cast<std::size_t>(-1);
+  static constexpr double automatic_first_flip_decrease = -1;
 };
 
 /// The flip schedule `Alternation_options::automatic_flip_every` stands
-/// for, by the optimizer of the energy: flips every 3 projected Newton
-/// iterations and every 10 ARAP local/global iterations, Algorithm 1 as
+/// for, by the optimizer of the energy: flips after every projected Newton
+/// iteration and every 10 ARAP local/global iterations, Algorithm 1 as
 /// written (flips after convergence) for the direct solvers. Measured
-/// (bench_alternation): flipping during the first optimization lets it
-/// converge once to a triangulation at least as good as the one Algorithm 1
-/// reaches after several re-convergences (on optcuts_bunny_f10000, symmetric
-/// Dirichlet: 26 Newton iterations instead of 86 for Algorithm 1 and 42 for
-/// positions only, relative energy 0.98951 instead of 0.98974). ARAP
+/// (bench_alternation, symmetric Dirichlet): flipping during the
+/// optimization lets it converge once to a triangulation at least as good
+/// as the one Algorithm 1 reaches after several re-convergences (on
+/// optcuts_bunny_f10000: 26 Newton iterations with K = 3 instead of 86 for
+/// Algorithm 1 and 42 for positions only, relative energy 0.98951 instead
+/// of 0.98974); with K = 1 the Newton iteration count stays that of the
+/// positions-only solve on most meshes (17 vs 25 with K = 3 on
+/// optcuts_bimba_f10000), which pays for the extra flip passes. ARAP
 /// iterations are cheap next to a flip pass, hence the larger K.
 inline std::size_t default_flip_every(Optimizer_kind kind) {
   switch (kind) {
   case Optimizer_kind::Newton:
-    return 3;
+    return 1;
   case Optimizer_kind::Local_global:
     return 10;
   default:
     return 0;
   }
+}
+
+/// The `Alternation_options::first_flip_decrease` that
+/// `automatic_first_flip_decrease` stands for, by the optimizer of the
+/// energy: 0.1 for projected Newton (from Tutte's embedding the first
+/// iterations lower the energy by 30-60% each, and the ~1600 flips a pass
+/// makes there on a 10k-face mesh are mostly undone), 1e-4 for ARAP (which
+/// starts from the conformal map, already close). Measured on 8 corpus
+/// meshes (symmetric Dirichlet, K = 1): relative time 1.22-1.75 instead of
+/// 1.55-2.4 with flips from the first iteration, same relative energy
+/// within ±3e-4.
+inline double default_first_flip_decrease(Optimizer_kind kind) {
+  switch (kind) {
+  case Optimizer_kind::Newton:
+    return 0.1;
+  case Optimizer_kind::Local_global:
+    return 1e-4;
+  default:
+    return 0;
+  }
+}
+
+/// `options.first_flip_decrease`, with `automatic_first_flip_decrease`
+/// resolved for `kind`.
+inline double resolved_first_flip_decrease(const Alternation_options& options,
+                                           Optimizer_kind kind) {
+  return options.first_flip_decrease < 0 ? default_first_flip_decrease(kind)
+                                         : options.first_flip_decrease;
 }
 
 /// `options.flip_every`, with `automatic_flip_every` resolved for `kind`.
@@ -141,9 +181,13 @@ struct Alternation_result {
 /// Runs Algorithm 1 on `tr` (modified in place) and `uv` (indexed by vertex
 /// index; the starting UVs, updated in place).
 ///
-/// `position_step(tr, uv, max_iterations)` must optimize `uv` on the current
-/// `tr` (warm-started from `uv`), running at most `max_iterations` inner
-/// iterations when that is nonzero, and return a `Position_step_result`.
+/// `position_step(tr, uv, max_iterations, pause_decrease)` must optimize
+/// `uv` on the current `tr` (warm-started from `uv`), running at most
+/// `max_iterations` inner iterations when that is nonzero and returning
+/// after an iteration that lowers the energy by at most `pause_decrease`
+/// times the energy when that is nonzero (see
+/// `Optimizer_options::pause_relative_decrease`), and return a
+/// `Position_step_result`.
 /// Energy is non-increasing along the records when the position step never
 /// increases it. When `max_outer` stops the loop right after a flip pass,
 /// one last position step makes the UVs optimal for the returned triangulation.
@@ -161,6 +205,8 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
   const std::size_t flip_every =
       options.flips ? resolved_flip_every(options, Energy::default_optimizer) : 0;
   const std::size_t max_outer = resolved_max_outer(options, flip_every);
+  const double first_flip_decrease =
+      resolved_first_flip_decrease(options, Energy::default_optimizer);
   Alternation_result res;
   if (options.initial == Initial_triangulation::Delaunay) {
     const auto t = Clock::now();
@@ -168,11 +214,16 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
     res.seconds_initial_delaunay = seconds_since(t);
   }
   for (std::size_t outer = 0;; ++outer) {
+    // with flips every K iterations, the first step runs until its
+    // iterations' decreases fall to `first_flip_decrease`
+    const bool first_paused = outer == 0 && flip_every > 0 && first_flip_decrease > 0;
     const std::size_t budget =
-        flip_every > 0 ? flip_every : (outer == 0 ? 0 : options.warm_flip_every);
+        first_paused ? 0
+                     : (flip_every > 0 ? flip_every : (outer == 0 ? 0 : options.warm_flip_every));
     Outer_iteration_record rec;
     auto t = Clock::now();
-    const Position_step_result p = position_step(tr, uv, budget);
+    const Position_step_result p =
+        position_step(tr, uv, budget, first_paused ? first_flip_decrease : 0.0);
     rec.seconds_positions = seconds_since(t);
     if (!p.ok) {
       res.ok = false;
@@ -205,11 +256,11 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
     const bool flipped = options.flips && rec.flip_pass.flips > 0;
     // Done when positions converged and no flip was made (with a budget, an
     // unconverged position step continues even without flips).
-    if (!flipped && (p.converged || p.hit_cap || budget == 0)) break;
+    if (!flipped && (p.converged || p.hit_cap || (budget == 0 && !first_paused))) break;
     if (outer + 1 >= max_outer) {
       res.hit_max_outer = true;
       if (flipped) {
-        const Position_step_result last = position_step(tr, uv, std::size_t(0));
+        const Position_step_result last = position_step(tr, uv, std::size_t(0), 0.0);
         if (last.ok) res.energy = last.energy;
       }
       break;

@@ -69,6 +69,10 @@ struct Parameterization_options {
   Parameterization_options& set_flip_order(Flip_order o) { alternation.flip.order = o; return *this; }
   Parameterization_options& set_seed(unsigned s) { alternation.flip.seed = s; return *this; }
   Parameterization_options& set_flip_every(std::size_t k) { alternation.flip_every = k; return *this; }
+  Parameterization_options& set_first_flip_decrease(double d) {
+    alternation.first_flip_decrease = d;
+    return *this;
+  }
   Parameterization_options& set_warm_flip_every(std::size_t k) {
     alternation.warm_flip_every = k;
     return *this;
@@ -155,10 +159,11 @@ parameterize(Intrinsic_triangulation<GeomTraits>& tr, const DistortionEnergy& en
   if (DistortionEnergy::report_divided_by_uv_area) opt.normalize_conformal_area = false;
 
   Optimizer_result last;
-  auto position_step = [&](Intrinsic_triangulation<GeomTraits>& t, UV_map& u,
-                           std::size_t budget) {
+  auto position_step = [&](Intrinsic_triangulation<GeomTraits>& t, UV_map& u, std::size_t budget,
+                           double pause_decrease) {
     Optimizer_options o = opt;
     if (budget > 0) o.max_iterations = static_cast<int>(budget);
+    o.pause_relative_decrease = pause_decrease;
     last = optimize_positions(energy, t, u, o);
     Position_step_result p;
     p.ok = last.ok();

@@ -59,8 +59,10 @@ namespace Intrinsic_parameterization {
 ///   being kept only if its energy is below that of the plain step;
 /// - stop: relative energy decrease of an iteration at most
 ///   `options.relative_energy_tolerance` (`converged`, also when the energy
-///   is below 1e-12 · surface area), or `options.max_iterations`
-///   (`hit_iteration_cap`). The energy is monotone non-increasing.
+///   is below 1e-12 · surface area), `options.max_iterations`
+///   (`hit_iteration_cap`), or a decrease at most
+///   `options.pause_relative_decrease` · |E| (neither). The energy is
+///   monotone non-increasing.
 ///
 /// Zero-area triangles contribute no energy and get the weak spring of
 /// `harmonic_map()` in the Laplacian. Injectivity is not
@@ -259,6 +261,8 @@ Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map
           << ", " << timer.seconds() << " s\n";
     if (decrease <= options.relative_energy_tolerance * std::max(std::abs(E), floor) || E <= floor)
       r.converged = stopped = true;
+    else if (decrease <= options.pause_relative_decrease * std::max(std::abs(E), floor))
+      stopped = true; // paused
   }
   if (r.ok() && !stopped) r.hit_iteration_cap = true;
   if (r.ok()) internal::finish_result(energy, tr, faces, uv, timer, r);

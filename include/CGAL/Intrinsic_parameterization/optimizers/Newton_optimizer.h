@@ -137,8 +137,9 @@ bool tutte_start(const Intrinsic_triangulation<GT>& tr, const std::vector<Face_d
 /// - stop: half the Newton decrement -g·d/2 (the predicted decrease) or the
 ///   decrease of an iteration at most `options.relative_energy_tolerance`
 ///   · |E|, or the largest gradient entry at most `options.gradient_tolerance`
-///   (`converged`); `options.max_iterations` (`hit_iteration_cap`); or no
-///   step passing the line search (`converged` false, message says so).
+///   (`converged`); `options.max_iterations` (`hit_iteration_cap`); a
+///   decrease at most `options.pause_relative_decrease` · |E| (neither); or
+///   no step passing the line search (`converged` false, message says so).
 ///
 /// Zero-area intrinsic triangles contribute no energy, gradient or Hessian;
 /// they are only kept positively oriented by the line search.
@@ -304,6 +305,8 @@ Optimizer_result minimize_projected_newton(const DistortionEnergy& energy,
           << t_factor << ", line search " << t_search << ")\n";
     if (decrease <= options.relative_energy_tolerance * std::max(std::abs(E), tiny))
       r.converged = stopped = true;
+    else if (decrease <= options.pause_relative_decrease * std::max(std::abs(E), tiny))
+      stopped = true; // paused
   }
   ws.newton_near_convergence = try_exact;
   if (r.ok() && !stopped) r.hit_iteration_cap = true;

@@ -112,6 +112,11 @@ struct Optimizer_options {
   /// (E_old - E_new) / |E_new|, is at most this, or (Newton) when the
   /// predicted decrease (half the Newton decrement) is at most this times |E|.
   double relative_energy_tolerance = 1e-9;
+  /// Pause (return, neither converged nor capped) after the first iteration
+  /// that lowers the energy by at most this fraction of it, e.g. to hand
+  /// over to a flip pass once the large initial steps are done. 0
+  /// (default): never.
+  double pause_relative_decrease = 0;
   /// Convergence: stop when the largest absolute gradient entry over the
   /// free UV coordinates is at most this (in energy units per UV unit).
   /// 0 (default) disables the test.
@@ -188,6 +193,10 @@ struct Optimizer_options {
   }
   Optimizer_options& set_relative_energy_tolerance(double t) {
     relative_energy_tolerance = t;
+    return *this;
+  }
+  Optimizer_options& set_pause_relative_decrease(double t) {
+    pause_relative_decrease = t;
     return *this;
   }
   Optimizer_options& set_gradient_tolerance(double t) {

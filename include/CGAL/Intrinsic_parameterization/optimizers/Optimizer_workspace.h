@@ -8,9 +8,10 @@
 // ordering, ARAP's factorized Laplacian and Newton's choice of Hessian. A
 // call on an unchanged triangulation reuses the analysis (and ARAP's whole
 // factorization); a call after flips (same vertices, a few faces changed)
-// rebuilds the pattern and analyses it with the old ordering, which skips
-// the ordering step, the expensive part of an analysis. Results are those
-// of a fresh call up to rounding (a different elimination order).
+// rebuilds the pattern and analyses it with a cheap AMD ordering or, for
+// large Newton systems, with the old nested-dissection ordering while it
+// stays good, which skips the expensive ordering step. Results are those of
+// a fresh call up to rounding (a different elimination order).
 
 #ifndef CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_OPTIMIZER_WORKSPACE_H
 #define CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_OPTIMIZER_WORKSPACE_H
@@ -71,20 +72,27 @@ class Reusable_system {
     for (std::size_t i = 0; i < faces.size(); ++i)
       m_corners[i] = faces[i].v;
     store_values(faces);
-    // Flips across a separator of a nested-dissection ordering can make
-    // the old ordering fill the factor many times over (3.7x predicted, 10x
-    // the factorization time, after 3056 flips on a 10k-face mesh), so the
-    // kept ordering is used only while its predicted fill stays within 25%
-    // of that of the last computed ordering: a new nested-dissection
-    // ordering costs about one numeric factorization, and an analysis with
-    // a given ordering a tenth of one.
-    if (!ordering.empty() && m_solver->analyze_pattern(m_matrix.matrix(), ordering) &&
+    // Newton tries the old ordering only where a new one would be by
+    // nested dissection: an AMD ordering costs little more than an analysis
+    // with a given one (4.5 vs 3 ms on a 10k-face Newton matrix), and the
+    // kept one rarely passes the fill test there. Flips across a separator
+    // of a nested-dissection ordering can make the old ordering fill the
+    // factor many times over (3.7x predicted, 10x the factorization time,
+    // after 3056 flips on a 10k-face mesh), so the kept ordering is used
+    // only while its predicted fill stays within `max_fill_growth` of that
+    // of the last computed ordering. ARAP's Laplacian, factorized once per
+    // call and then only used for solves, keeps its AMD ordering in the
+    // same way (an analysis with it costs a third of a new AMD one there).
+    if (!ordering.empty() && (!m_many || use_nested_dissection(n_free, true)) &&
+        m_solver->analyze_pattern(m_matrix.matrix(), ordering) &&
         m_solver->predicted_fill() <= max_fill_growth * m_fresh_fill) {
       ++stats.reordered_analyses;
       return true;
     }
     ++stats.analyses;
-    if (!m_solver->analyze_pattern(m_matrix.matrix())) return false;
+    if (!m_solver->analyze_pattern(m_matrix.matrix(),
+                                   use_nested_dissection(n_free, !ordering.empty())))
+      return false;
     m_fresh_fill = m_solver->predicted_fill();
     return true;
   }
@@ -131,7 +139,22 @@ class Reusable_system {
   Linear_solver m_kind = Linear_solver::Automatic;
   bool m_many = false, m_same_values = false;
   double m_fresh_fill = 0; // predicted fill of the last analysis with a computed ordering
+  // A new nested-dissection ordering costs about one numeric factorization
+  // (180 ms for a 48k x 48k Newton matrix), an analysis with the kept one a
+  // tenth of that.
   static constexpr double max_fill_growth = 1.25;
+  // Whether a computed ordering is by nested dissection rather than AMD
+  // (Newton; ARAP's Laplacian always uses AMD). Measured with CHOLMOD
+  // simplicial on the 2n x 2n Newton matrices of corpus meshes: AMD's
+  // analysis is 4-8 times faster than nested dissection's (which costs one
+  // to two numeric factorizations); its factor is as fast to compute up to
+  // ~3000 vertices, 20-30% slower from 5k to 17k vertices and 2.4 times
+  // slower at 32k. A first analysis serves a whole Newton solve, one after
+  // flips the one to three factorizations until the next flip pass.
+  bool use_nested_dissection(int n_free, bool after_flips) const {
+    if (!m_many) return false;
+    return n_free > (after_flips ? 30000 : 6000);
+  }
 };
 
 } // namespace internal

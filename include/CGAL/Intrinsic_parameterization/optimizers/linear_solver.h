@@ -244,6 +244,24 @@ class Sparse_spd_solver {
 #endif
     return m_ldlt.analyze_pattern(A);
   }
+  /// `analyze_pattern(A)` ordered by AMD (`nested_dissection` false) or by
+  /// nested dissection, whatever the constructor chose (CHOLMOD; Eigen's
+  /// LDLT always orders by AMD).
+  bool analyze_pattern(const Sparse_matrix& A, bool nested_dissection) {
+#ifdef CGAL_IP_HAVE_CHOLMOD
+    if (is_cholmod()) {
+      cholmod_common& c = m_cholmod.solver_traits().solver().cholmod();
+      const int kept = c.method[0].ordering;
+      c.method[0].ordering = nested_dissection ? CHOLMOD_NESDIS : CHOLMOD_AMD;
+      const bool ok = m_cholmod.analyze_pattern(A);
+      c.method[0].ordering = kept;
+      return ok;
+    }
+#else
+    (void)nested_dissection;
+#endif
+    return analyze_pattern(A);
+  }
   bool factorize(const Sparse_matrix& A) {
 #ifdef CGAL_IP_HAVE_CHOLMOD
     if (is_cholmod()) return m_cholmod.factorize(A);
