@@ -166,11 +166,11 @@ po::options_description visible_options() {
     ("seed", po::value<std::string>()->value_name("N"), "seed of --order random (default: 0)")
     ("flip-every", po::value<std::string>()->value_name("K"),
      "flip after every K optimizer iterations instead of at convergence (0 = at convergence, "
-     "the paper's Algorithm 1; default: 1 for symmetric-dirichlet, 10 for arap, 0 for "
+     "the paper's Algorithm 1; default: 3 for symmetric-dirichlet, 10 for arap, 0 for "
      "harmonic and conformal)")
     ("first-flip-decrease", po::value<std::string>()->value_name("D"),
      "with --flip-every K > 0, start flipping once an optimizer iteration lowers the energy "
-     "by at most the fraction D of it (0 = from the first iteration; default: 0.1 for "
+     "by at most the fraction D of it (0 = from the first iteration; default: 0 for "
      "symmetric-dirichlet, 1e-4 for arap)")
     ("warm-flip-every", po::value<std::string>()->value_name("K"),
      "after the first converged position step, re-optimize K iterations between flip passes "

@@ -176,8 +176,9 @@ ip_cli_check(symmetric-dirichlet_random NO_WORSE
              ARGS ${_ip_cli_mesh} --order random --seed 7 --compare-baseline --quiet)
 ip_cli_check(arap_flip_every
              ARGS ${_ip_cli_mesh} --energy arap --flip-every 5 --max-outer 50 --quiet)
-ip_cli_check(symmetric-dirichlet_flips_from_the_start NO_WORSE
-             ARGS ${_ip_cli_mesh} --flip-every 2 --first-flip-decrease 0 --compare-baseline --quiet)
+ip_cli_check(symmetric-dirichlet_first_flip_decrease NO_WORSE
+             ARGS ${_ip_cli_mesh} --flip-every 1 --first-flip-decrease 0.1 --compare-baseline
+                  --quiet)
 ip_cli_check(harmonic_init_input NO_WORSE
              ARGS ${_ip_cli_mesh} --energy harmonic --init input --compare-baseline --quiet)
 ip_cli_check(arap_init_delaunay

@@ -211,16 +211,16 @@ BOOST_AUTO_TEST_CASE(flip_every_k_iterations) {
   BOOST_TEST(r.alternation.iterations.back().positions_converged);
 }
 
-// The default schedule of the iterative energies: flips start once an
-// iteration lowers the energy by at most first_flip_decrease (the first step
-// runs several iterations from Tutte's embedding), then come every K; with
-// first_flip_decrease 0 they start after the first K iterations.
+// first_flip_decrease: flips start once an iteration lowers the energy by
+// at most that fraction (the first step runs several iterations from
+// Tutte's embedding), then come every K; with 0 (symmetric Dirichlet's
+// default) they start after the first K iterations.
 BOOST_AUTO_TEST_CASE(first_flip_decrease_delays_the_first_flips) {
   const Mesh mesh = ip_test::load(ip_test::repo_mesh("optcuts_cat"));
-  const auto delayed = run<IP::Symmetric_Dirichlet_energy>(mesh, true);
-  IP::Parameterization_options at_once;
-  at_once.set_first_flip_decrease(0);
-  const auto early = run<IP::Symmetric_Dirichlet_energy>(mesh, true, at_once);
+  IP::Parameterization_options later;
+  later.set_first_flip_decrease(0.1);
+  const auto delayed = run<IP::Symmetric_Dirichlet_energy>(mesh, true, later);
+  const auto early = run<IP::Symmetric_Dirichlet_energy>(mesh, true);
   for (const auto* r : {&delayed, &early}) {
     BOOST_TEST_REQUIRE(r->ok(), r->message);
     check_records_monotone<IP::Symmetric_Dirichlet_energy>(*r, "first_flip_decrease");

@@ -88,22 +88,22 @@ struct Alternation_options {
 };
 
 /// The flip schedule `Alternation_options::automatic_flip_every` stands
-/// for, by the optimizer of the energy: flips after every projected Newton
-/// iteration and every 10 ARAP local/global iterations, Algorithm 1 as
+/// for, by the optimizer of the energy: flips every 3 projected Newton
+/// iterations and every 10 ARAP local/global iterations, Algorithm 1 as
 /// written (flips after convergence) for the direct solvers. Measured
 /// (bench_alternation, symmetric Dirichlet): flipping during the
 /// optimization lets it converge once to a triangulation at least as good
 /// as the one Algorithm 1 reaches after several re-convergences (on
-/// optcuts_bunny_f10000: 26 Newton iterations with K = 3 instead of 86 for
-/// Algorithm 1 and 42 for positions only, relative energy 0.98951 instead
-/// of 0.98974); with K = 1 the Newton iteration count stays that of the
-/// positions-only solve on most meshes (17 vs 25 with K = 3 on
-/// optcuts_bimba_f10000), which pays for the extra flip passes. ARAP
-/// iterations are cheap next to a flip pass, hence the larger K.
+/// optcuts_bunny_f10000: 26 Newton iterations instead of 86 for Algorithm 1
+/// and 42 for positions only, relative energy 0.98951 instead of 0.98974).
+/// K = 1 keeps the Newton iteration count of the positions-only solve on
+/// most meshes but, over the 67 corpus meshes up to 12k faces, ends worse
+/// than K = 3 on 16 and better on 31 (mean relative energy 0.99073 for
+/// both). ARAP iterations are cheap next to a flip pass, hence the larger K.
 inline std::size_t default_flip_every(Optimizer_kind kind) {
   switch (kind) {
   case Optimizer_kind::Newton:
-    return 1;
+    return 3;
   case Optimizer_kind::Local_global:
     return 10;
   default:
@@ -113,17 +113,18 @@ inline std::size_t default_flip_every(Optimizer_kind kind) {
 
 /// The `Alternation_options::first_flip_decrease` that
 /// `automatic_first_flip_decrease` stands for, by the optimizer of the
-/// energy: 0.1 for projected Newton (from Tutte's embedding the first
-/// iterations lower the energy by 30-60% each, and the ~1600 flips a pass
-/// makes there on a 10k-face mesh are mostly undone), 1e-4 for ARAP (which
-/// starts from the conformal map, already close). Measured on 8 corpus
-/// meshes (symmetric Dirichlet, K = 1): relative time 1.22-1.75 instead of
-/// 1.55-2.4 with flips from the first iteration, same relative energy
-/// within ±3e-4.
+/// energy: 1e-4 for ARAP (which starts from the conformal map, already
+/// close; over the corpus its relative energy got better on 37 meshes and
+/// worse on 18, time about the same), 0 for projected Newton: from Tutte's
+/// embedding the first iterations lower the energy by 30-60% each and a
+/// flip pass there makes ~1600 flips on a 10k-face mesh, but those early
+/// flips lead to better minima. Measured over the 67 corpus meshes up to
+/// 12k faces (symmetric Dirichlet, CPU time ratio to positions only,
+/// median): 0.1 with K = 1 gives 1.28 instead of 1.39 for the default, but
+/// a mean relative energy of 0.99153 instead of 0.99072 (0.9625 instead of
+/// 0.9491 on instyx_bunny).
 inline double default_first_flip_decrease(Optimizer_kind kind) {
   switch (kind) {
-  case Optimizer_kind::Newton:
-    return 0.1;
   case Optimizer_kind::Local_global:
     return 1e-4;
   default:
