@@ -62,7 +62,7 @@ class Reusable_system {
     std::vector<int> ordering;
     if (same_solver && m_matrix.size() == n_free) ordering = m_solver->ordering();
     if (!same_solver) {
-      m_solver.reset(new Sparse_spd_solver(kind, many_factorizations));
+      m_solver.reset(new Sparse_spd_solver(kind)); // every analysis below picks its ordering
       m_kind = kind;
       m_many = many_factorizations;
     }

@@ -212,10 +212,12 @@ class Sparse_spd_factorization {
 /// The run-time choice between the built-in SPD factorizations
 /// (`Linear_solver`); the API of `Sparse_spd_factorization`. A choice that
 /// is not compiled in falls back to Eigen's simplicial LDLT (see `kind()`).
-/// With `many_factorizations` (Newton), CHOLMOD orders by nested dissection
-/// (`CHOLMOD_NESDIS`: METIS and constrained AMD), whose analysis is slower
-/// but whose factor is sparser; otherwise (one factorization, e.g. a
-/// harmonic map) by AMD. Eigen's LDLT always orders by AMD.
+/// With `many_factorizations`, `analyze_pattern(A)` orders by nested
+/// dissection (`CHOLMOD_NESDIS`: METIS and constrained AMD), whose analysis
+/// is slower but whose factor is sparser; otherwise (one factorization, e.g.
+/// a harmonic map) by AMD. `analyze_pattern(A, nested_dissection)` chooses
+/// per call (the optimizers' `Optimizer_workspace` does, by size). Eigen's
+/// LDLT always orders by AMD.
 class Sparse_spd_solver {
  public:
   explicit Sparse_spd_solver(Linear_solver s = Linear_solver::Automatic,
