@@ -203,8 +203,10 @@ Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map
   // below that of the plain local/global step, so the energy stays monotone.
   const int depth = std::max(0, options.arap_anderson_depth);
   const Eigen::Index dim = 2 * static_cast<Eigen::Index>(nf);
-  Eigen::MatrixXd dF(dim, depth), dG(dim, depth);
-  Eigen::VectorXd f_prev, g_prev;
+  // (buffers allocated once: an iteration allocates nothing)
+  Eigen::MatrixXd dF(dim, depth), dG(dim, depth), A(nf, 2);
+  Eigen::VectorXd f(depth > 0 ? dim : 0), f_prev, g_prev, theta;
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr;
   int stored = 0, next_column = 0, accelerated = 0;
   Eigen::MatrixXd U(nf, 2);
   for (int i = 0; i < nf; ++i)
@@ -223,7 +225,7 @@ Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map
     bool used_aa = false;
     if (depth > 0) {
       const Eigen::Map<const Eigen::VectorXd> g(G.data(), dim), u(U.data(), dim);
-      const Eigen::VectorXd f = g - u;
+      f = g - u;
       if (f_prev.size() > 0) { // columns 0, 1, ... then a ring buffer
         dF.col(next_column) = f - f_prev;
         dG.col(next_column) = g - g_prev;
@@ -233,9 +235,10 @@ Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map
       f_prev = f;
       g_prev = g;
       if (stored > 0) {
-        const Eigen::VectorXd theta = dF.leftCols(stored).colPivHouseholderQr().solve(f);
-        Eigen::MatrixXd A(nf, 2);
-        Eigen::Map<Eigen::VectorXd>(A.data(), dim) = g - dG.leftCols(stored) * theta;
+        qr.compute(dF.leftCols(stored));
+        theta = qr.solve(f);
+        Eigen::Map<Eigen::VectorXd>(A.data(), dim) = g;
+        Eigen::Map<Eigen::VectorXd>(A.data(), dim).noalias() -= dG.leftCols(stored) * theta;
         if (theta.allFinite() && A.allFinite()) {
           write(A, uv);
           const double E_aa = internal::raw_energy(energy, faces, uv);
