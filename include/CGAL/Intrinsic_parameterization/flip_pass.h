@@ -81,12 +81,15 @@ struct Flip_record {
 struct Flip_pass_statistics {
   std::size_t flips = 0;
   std::size_t candidates = 0;         ///< interior edges evaluated
+  // A candidate is counted under the first failing test: the new triangles'
+  // validity, the energy decrease, then the admissibility tests below (which
+  // are only made for energy-decreasing flips).
   std::size_t rejected_not_convex = 0; ///< intrinsic diamond not strictly convex
   std::size_t rejected_uv_not_convex = 0; ///< UV quadrilateral not strictly convex
   std::size_t rejected_not_simple = 0; ///< new edge exists already / same opposite vertex
   std::size_t rejected_degree = 0;     ///< a vertex would drop below its minimal degree
   std::size_t rejected_degenerate = 0; ///< the rounded new length would give a degenerate triangle
-  std::size_t rejected_no_decrease = 0; ///< admissible, but ΔE ≥ −tau·|E_diamond|
+  std::size_t rejected_no_decrease = 0; ///< ΔE ≥ −tau·|E_diamond| (admissible or not)
   std::size_t skipped_delaunay = 0;    ///< locally Delaunay, skipped by `delaunay_prefilter`
   double energy_change = 0;            ///< Σ ΔE of the accepted flips (raw energy units)
   bool hit_flip_limit = false;
@@ -148,23 +151,34 @@ struct Flip_candidate {
 // `old_faces(f, g, &energy, &magnitude)` gives the summed energy and
 // magnitude of the two faces of the diamond (from a cache or computed on
 // demand). The UV test comes before any energy evaluation.
+// The energy change comes first, and the admissibility checks (exact
+// intrinsic convexity, degrees, an existing edge kl, UV convexity) follow
+// only for a flip that decreases the energy by more than `tau` times its
+// magnitude: most candidates decrease nothing, and the checks cost more than
+// the two new triangles' energies. The unfolded diagonal's length is defined
+// for any diamond, convex or not, and an accepted flip gets the same length
+// from `check_flip()`, so the accepted flips are those of checking
+// admissibility first; a rejection is counted under the first failing test
+// in the order: decrease, then `check_flip()`'s, then UV convexity.
 template <class Energy, class Tr, class OldFaces>
 Flip_candidate evaluate_flip(const Energy& energy, const Tr& tr, const typename Tr::Diamond& d,
-                             const std::vector<Eigen::Vector2d>& uv, OldFaces&& old_faces) {
+                             const std::vector<Eigen::Vector2d>& uv, OldFaces&& old_faces,
+                             double tau) {
   typedef CGAL::Epick::Point_2 P2;
   Flip_candidate c;
-  double new_length = 0;
-  c.status = tr.check_flip(d, new_length);
-  if (c.status != Flip_status::OK) return c;
+  c.uv_convex = true;
+  const double n = Tr::flipped_length(d);
+  if (d.k == d.l || !is_valid_triangle(n, d.l_lj, d.l_jk) ||
+      !is_valid_triangle(n, d.l_ki, d.l_il)) {
+    c.status = tr.check_flip(d); // (the status of the first failing test)
+    c.uv_convex = false;
+    return c;
+  }
   const Eigen::Vector2d &ui = uv[d.i.idx()], &uj = uv[d.j.idx()], &uk = uv[d.k.idx()],
                         &ul = uv[d.l.idx()];
-  c.uv_convex = is_strictly_convex_uv_quad(P2(ui.x(), ui.y()), P2(uj.x(), uj.y()),
-                                           P2(uk.x(), uk.y()), P2(ul.x(), ul.y()));
-  if (!c.uv_convex) return c;
   const auto& m = tr.mesh();
-  c.new_length = new_length;
   // new triangles (k, l, j) and (l, k, i)
-  const Rest_triangle t1(c.new_length, d.l_lj, d.l_jk), t2(c.new_length, d.l_ki, d.l_il);
+  const Rest_triangle t1(n, d.l_lj, d.l_jk), t2(n, d.l_ki, d.l_il);
   const double e1 = triangle_energy(energy, t1, uk, ul, uj);
   const double e2 = triangle_energy(energy, t2, ul, uk, ui);
   double old_magnitude = 0;
@@ -173,6 +187,14 @@ Flip_candidate evaluate_flip(const Energy& energy, const Tr& tr, const typename 
                 triangle_energy_magnitude(energy, t2, e2, ul, uk, ui);
   c.delta = (e1 + e2) - c.old_energy;
   if (!std::isfinite(c.delta)) c.delta = std::numeric_limits<double>::infinity();
+  if (!c.decreases(tau)) return c; // status OK: counted as "no decrease"
+  double checked_length = 0;
+  c.status = tr.check_flip(d, checked_length);
+  if (c.status != Flip_status::OK) return c;
+  CGAL_assertion(checked_length == n);
+  c.new_length = n;
+  c.uv_convex = is_strictly_convex_uv_quad(P2(ui.x(), ui.y()), P2(uj.x(), uj.y()),
+                                           P2(uk.x(), uk.y()), P2(ul.x(), ul.y()));
   return c;
 }
 
@@ -230,7 +252,8 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
       return false;
     }
     const typename Tr::Diamond d = tr.diamond(e);
-    const internal::Flip_candidate c = internal::evaluate_flip(energy, tr, d, uv, old_faces);
+    const internal::Flip_candidate c =
+        internal::evaluate_flip(energy, tr, d, uv, old_faces, options.tau);
     switch (c.status) {
     case Flip_status::OK:
       break;
@@ -295,7 +318,8 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
     auto gain_of = [&](edge_descriptor e) {
       if (options.delaunay_prefilter && tr.cached_delaunay_sign(e) != CGAL::NEGATIVE) return -1.0;
       const typename Tr::Diamond d = tr.diamond(e);
-      const internal::Flip_candidate c = internal::evaluate_flip(energy, tr, d, uv, old_faces);
+      const internal::Flip_candidate c =
+          internal::evaluate_flip(energy, tr, d, uv, old_faces, options.tau);
       if (c.status != Flip_status::OK || !c.uv_convex) return -1.0;
       return -c.delta - options.tau * c.magnitude; // > 0: worth flipping
     };
