@@ -219,6 +219,7 @@ int main(int argc, char** argv) {
       "Alternating minimization (Algorithm 1) against the positions-only baseline, per mesh\n"
       "and energy; paper comparison table; flip pass throughput.\nOptions");
   desc.add_options()("help,h", "this help")(
+      "default-malloc", "let glibc trim freed memory between runs (default: kept, see README)")(
       "dir", po::value<std::string>(&dir),
       "directory of .off meshes, or one mesh file (default: the shared corpus)")(
       "max-faces", po::value<std::size_t>(&max_faces)->default_value(0),
@@ -252,6 +253,7 @@ int main(int argc, char** argv) {
     std::cout << desc << "\n";
     return 0;
   }
+  if (!vm.count("default-malloc")) bench::keep_freed_memory();
   if (dir.empty()) dir = IP_SHARED_MESHES;
   runs = std::max(1, runs);
   throughput_runs = std::max(1, throughput_runs);

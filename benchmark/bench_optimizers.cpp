@@ -264,6 +264,7 @@ int main(int argc, char** argv) {
       "Times our position optimizers against CGAL 5.5 (DCM, LSCM, ARAP) on the input\n"
       "triangulation of each mesh and evaluates every result with our energies.\nOptions");
   desc.add_options()("help,h", "this help")(
+      "default-malloc", "let glibc trim freed memory between runs (default: kept, see README)")(
       "dir", po::value<std::string>(&dir),
       "directory of .off meshes, or one mesh file (default: the shared corpus)")(
       "max-faces", po::value<std::size_t>(&max_faces)->default_value(0),
@@ -293,6 +294,7 @@ int main(int argc, char** argv) {
     std::cout << desc << "\n";
     return 0;
   }
+  if (!vm.count("default-malloc")) bench::keep_freed_memory();
   if (dir.empty()) dir = IP_SHARED_MESHES;
   runs = std::max(1, runs);
   std::set<std::string> energies;

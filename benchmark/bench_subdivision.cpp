@@ -105,6 +105,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> filters;
   std::vector<std::string> energies = {"harmonic", "conformal", "arap", "symmetric_dirichlet"};
   std::string csv_path;
+  bool default_malloc = false;
   Options opt;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -122,10 +123,12 @@ int main(int argc, char** argv) {
         if (e == "sd") e = "symmetric_dirichlet";
     } else if (a == "--csv" && i + 1 < argc)
       csv_path = argv[++i];
+    else if (a == "--default-malloc")
+      default_malloc = true;
     else if (a == "--help" || a == "-h") {
       std::cout
           << "bench_subdivision [DIR|FILE] [--max-faces N] [--runs N] [--min-seconds S]\n"
-             "                  [--filter LIST] [--energies LIST] [--csv FILE]\n"
+             "                  [--filter LIST] [--energies LIST] [--csv FILE] [--default-malloc]\n"
              "  DIR|FILE       a directory of .off meshes or one mesh (default: the corpus)\n"
              "  --max-faces N  skip meshes with more than N faces\n"
              "  --runs N       at least N timed runs of the optimization and of the extraction\n"
@@ -134,11 +137,14 @@ int main(int argc, char** argv) {
              "                 total (default 0.2)\n"
              "  --filter LIST  only meshes whose name contains one of these substrings\n"
              "  --energies LIST  subset of harmonic,conformal,arap,sd (default: all four)\n"
-             "  --csv FILE     one row per mesh and energy\n";
+             "  --csv FILE     one row per mesh and energy\n"
+             "  --default-malloc  let glibc trim freed memory between runs (default: kept,\n"
+             "                 see README)\n";
       return 0;
     } else
       dir = a;
   }
+  if (!default_malloc) bench::keep_freed_memory();
   const std::vector<bench::Mesh_file> files = bench::list_meshes(dir, max_faces, filters);
   if (files.empty()) {
     std::cerr << "no .off mesh found at " << dir << "\n";
