@@ -15,9 +15,7 @@
 #include <string>
 #include <vector>
 
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
+#include "../tools/keep_freed_memory.h"
 
 namespace bench {
 
@@ -29,19 +27,12 @@ inline double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-// Keeps freed memory for reuse instead of letting glibc trim the heap and
-// unmap large blocks, so that every run but a mesh's first finds its memory
-// already faulted in, whatever the previous run freed. Page faults cost ~11 us
-// on the VMs this is measured on (README, "Two traps"), and without this the
-// share of a run spent in them depended on what glibc had kept before it:
-// one harmonic map of optcuts_bimba_f10000 took 10.4 or 25 ms. The benchmarks
-// call it unless given --default-malloc.
-inline void keep_freed_memory() {
-#ifdef __GLIBC__
-  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024); // glibc's largest: bigger blocks are still mapped
-  mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
-#endif
-}
+// The benchmarks keep freed memory (ip_tools::keep_freed_memory()) unless
+// given --default-malloc: every run but a mesh's first then finds its memory
+// already faulted in, whatever the previous run freed. Without it the share
+// of a run spent in page faults depended on what glibc had kept before it:
+// one harmonic map of optcuts_bimba_f10000 took 10.4 or 25 ms.
+using ip_tools::keep_freed_memory;
 
 // CPU seconds of the process (all threads): robust against the load of a shared machine.
 inline double cpu_now() {

@@ -16,6 +16,7 @@
 
 #include "export_result.h"
 #include "json_writer.h"
+#include "keep_freed_memory.h"
 
 #include <CGAL/Intrinsic_parameterization/IO/read_mesh.h>
 #include <CGAL/Intrinsic_parameterization/energies/ARAP_energy.h>
@@ -29,10 +30,6 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <boost/program_options.hpp>
-
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
 
 #include <chrono>
 #include <cmath>
@@ -654,24 +651,14 @@ void print_input_error(const std::string& path, const char* code, const std::str
   std::cerr << code << ": " << message << "\n";
 }
 
-// One job per process: freed memory is kept for the next allocation instead
-// of being returned to the system (glibc trims the heap top and unmaps large
-// blocks, and every page is faulted in again on reuse). On the 2-core VMs this
-// project is measured on a page fault costs ~11 us; optcuts_bimba_f10000,
+} // namespace
+
+// One job per process: freed memory is kept for reuse. optcuts_bimba_f10000,
 // task-clock of one run (3 runs each): harmonic 191-194 -> 172-174 ms, ARAP
 // 367-376 -> 336-341 ms, symmetric Dirichlet 921-964 -> 871-929 ms, with
 // 1500-2300 fewer page faults.
-void keep_freed_memory() {
-#ifdef __GLIBC__
-  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024); // glibc's largest: bigger blocks are still mapped
-  mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
-#endif
-}
-
-} // namespace
-
 int main(int argc, char** argv) {
-  keep_freed_memory();
+  ip_tools::keep_freed_memory();
   Cli_options cli;
   try {
     bool help = false;
