@@ -92,8 +92,11 @@ inline std::ostream& operator<<(std::ostream& os, Optimizer_status s) {
 enum class Linear_solver {
   Automatic,             ///< `Cholmod_simplicial` with `CGAL_IP_HAVE_CHOLMOD`, else Eigen's LDLT
   Eigen_simplicial_LDLT, ///< `Eigen::SimplicialLDLT` (AMD) through `CGAL::Eigen_solver_traits`
-  Cholmod_simplicial,    ///< CHOLMOD's simplicial LLᵀ (needs `CGAL_IP_HAVE_CHOLMOD`)
-  Cholmod_supernodal     ///< CHOLMOD's supernodal LLᵀ (needs it; pays off with a fast BLAS)
+  Cholmod_simplicial,    ///< CHOLMOD's simplicial LDLᵀ (needs `CGAL_IP_HAVE_CHOLMOD`)
+  /// CHOLMOD's supernodal LLᵀ (needs it; pays off with a fast BLAS). Note the
+  /// license: CHOLMOD's Supernodal module is GPL-2.0+, while the modules the
+  /// other choices use (Core, Cholesky, Partition) are LGPL-2.1+.
+  Cholmod_supernodal
 };
 
 class Optimizer_workspace;
