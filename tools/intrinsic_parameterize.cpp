@@ -31,6 +31,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -180,7 +181,7 @@ po::options_description visible_options() {
      "cap on outer iterations (default: 100, or 100 + 1000/K with --flip-every K)")
     ("compare-baseline",
      "also run the positions-only baseline on the input triangulation and report relative "
-     "energy and time")
+     "energy and time (the baseline runs before and after, and its faster run is compared)")
     ("max-iterations", po::value<std::string>()->value_name("N"),
      "iteration cap of the iterative position optimizers (default: 1000)")
     ("tolerance", po::value<std::string>()->value_name("T"),
@@ -548,6 +549,18 @@ int run(Run_context& ctx) {
   const Result res = IP::parameterize(tr, energy, IP::UV_map(), opt);
   ctx.seconds.positions = res.seconds_positions;
   ctx.seconds.flips = res.seconds_flips;
+  if (cli.compare_baseline && baseline.ok()) {
+    // The first run of a process pays the page faults of touching its memory
+    // (~11 us each on the VMs this is measured on): on the bundled mesh the
+    // harmonic alternation read 0.61x the baseline. The baseline runs again,
+    // after the alternation, and its faster run is the one compared.
+    const auto t = Clock::now();
+    Triangulation tb = ctx.input;
+    const Result again = IP::parameterize(tb, energy, IP::UV_map(), baseline_options(opt));
+    ctx.seconds.baseline += seconds_since(t);
+    if (again.ok())
+      baseline.seconds_total = (std::min)(baseline.seconds_total, again.seconds_total);
+  }
 
   const std::string stats_path = IP::IO::internal::join_path(cli.output_dir, "stats.json");
   std::string error;
