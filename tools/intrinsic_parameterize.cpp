@@ -315,7 +315,7 @@ IP::Parameterization_options make_options(const Cli_options& cli) {
   if (cli.init_given) o.set_initial_triangulation(cli.init); // also turns the shortcut off
   o.set_flip_order(cli.order).set_seed(cli.seed).set_flip_every(cli.flip_every);
   if (cli.warm_flip_every >= 0) o.set_warm_flip_every(static_cast<std::size_t>(cli.warm_flip_every));
-  o.alternation.first_flip_decrease = cli.first_flip_decrease;
+  o.set_first_flip_decrease(cli.first_flip_decrease);
   o.set_max_outer_iterations(cli.max_outer);
   o.optimizer.max_iterations = cli.max_iterations;
   o.optimizer.relative_energy_tolerance = cli.tolerance;

@@ -272,17 +272,24 @@ public:
   /// Same as `check_flip(d)`; when the status is `OK`, `new_length` receives
   /// `flipped_length(d)` (computed once, for `flip(d, new_length)`).
   Flip_status check_flip(const Diamond& d, double& new_length) const {
-    if (d.k == d.l) return Flip_status::SAME_OPPOSITE_VERTEX;
-    if (!is_strictly_convex_diamond(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj))
-      return Flip_status::NOT_CONVEX;
-    if (degree(d.i) <= (is_border(d.i) ? 2u : 3u) || degree(d.j) <= (is_border(d.j) ? 2u : 3u))
-      return Flip_status::DEGREE_TOO_LOW;
-    if (are_adjacent(d.k, d.l)) return Flip_status::EDGE_EXISTS;
-    const double n = flipped_length(d);
-    if (!is_valid_triangle(n, d.l_lj, d.l_jk) || !is_valid_triangle(n, d.l_ki, d.l_il))
-      return Flip_status::DEGENERATE_RESULT;
+    const Flip_status s = check_flip_before_length(d);
+    if (s != Flip_status::OK) return s;
+    const double n = flipped_length(d); // (only for a diamond that passed the tests above)
+    if (!flipped_triangles_are_valid(d, n)) return Flip_status::DEGENERATE_RESULT;
     new_length = n;
     return Flip_status::OK;
+  }
+  /// Whether both triangles of the flipped diamond, with the new length `n`,
+  /// satisfy the strict triangle inequality (exactly).
+  static bool flipped_triangles_are_valid(const Diamond& d, double n) {
+    return is_valid_triangle(n, d.l_lj, d.l_jk) && is_valid_triangle(n, d.l_ki, d.l_il);
+  }
+  /// Same as `check_flip(d)`, when the caller has computed `flipped_length(d)`.
+  Flip_status check_flip_with_length(const Diamond& d, double flipped) const {
+    const Flip_status s = check_flip_before_length(d);
+    if (s != Flip_status::OK) return s;
+    return flipped_triangles_are_valid(d, flipped) ? Flip_status::OK
+                                                   : Flip_status::DEGENERATE_RESULT;
   }
 
   /// Whether `u` and `v` are joined by an edge (walks around the one of
@@ -376,6 +383,17 @@ public:
   vertex_descriptor vertex(std::size_t i) const { return vertex_descriptor(i); }
 
 private:
+  // check_flip()'s tests that do not need the new length, in its order
+  Flip_status check_flip_before_length(const Diamond& d) const {
+    if (d.k == d.l) return Flip_status::SAME_OPPOSITE_VERTEX;
+    if (!is_strictly_convex_diamond(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj))
+      return Flip_status::NOT_CONVEX;
+    if (degree(d.i) <= (is_border(d.i) ? 2u : 3u) || degree(d.j) <= (is_border(d.j) ? 2u : 3u))
+      return Flip_status::DEGREE_TOO_LOW;
+    if (are_adjacent(d.k, d.l)) return Flip_status::EDGE_EXISTS;
+    return Flip_status::OK;
+  }
+
   CGAL::Sign compute_delaunay_sign(edge_descriptor e) const {
     if (m_mesh.is_border(e)) return CGAL::POSITIVE;
     const Diamond d = diamond(e);

@@ -150,28 +150,26 @@ struct Flip_candidate {
 
 // `old_faces(f, g, &energy, &magnitude)` gives the summed energy and
 // magnitude of the two faces of the diamond (from a cache or computed on
-// demand). The UV test comes before any energy evaluation.
-// The energy change comes first, and the admissibility checks (exact
-// intrinsic convexity, degrees, an existing edge kl, UV convexity) follow
-// only for a flip that decreases the energy by more than `tau` times its
-// magnitude: most candidates decrease nothing, and the checks cost more than
-// the two new triangles' energies. The unfolded diagonal's length is defined
-// for any diamond, convex or not, and an accepted flip gets the same length
-// from `check_flip()`, so the accepted flips are those of checking
-// admissibility first; a rejection is counted under the first failing test
-// in the order: decrease, then `check_flip()`'s, then UV convexity.
+// demand). The energy change comes first, and the admissibility checks
+// (exact intrinsic convexity, degrees, an existing edge kl, UV convexity)
+// follow only for a flip that decreases the energy by more than `tau` times
+// its magnitude: most candidates decrease nothing, and the checks cost more
+// than the two new triangles' energies. The unfolded diagonal's length is
+// defined for any diamond, convex or not, and it is the length
+// `check_flip()` would give an accepted flip, so the accepted flips are those
+// of checking admissibility first. A rejection is counted under the first
+// failing test in the order: validity of the new triangles, decrease,
+// `check_flip()`'s order, UV convexity (`uv_convex` is only tested for a
+// decreasing, admissible flip).
 template <class Energy, class Tr, class OldFaces>
 Flip_candidate evaluate_flip(const Energy& energy, const Tr& tr, const typename Tr::Diamond& d,
                              const std::vector<Eigen::Vector2d>& uv, OldFaces&& old_faces,
                              double tau) {
   typedef CGAL::Epick::Point_2 P2;
   Flip_candidate c;
-  c.uv_convex = true;
   const double n = Tr::flipped_length(d);
-  if (d.k == d.l || !is_valid_triangle(n, d.l_lj, d.l_jk) ||
-      !is_valid_triangle(n, d.l_ki, d.l_il)) {
-    c.status = tr.check_flip(d); // (the status of the first failing test)
-    c.uv_convex = false;
+  if (d.k == d.l || !Tr::flipped_triangles_are_valid(d, n)) {
+    c.status = tr.check_flip_with_length(d, n); // (the status of the first failing test)
     return c;
   }
   const Eigen::Vector2d &ui = uv[d.i.idx()], &uj = uv[d.j.idx()], &uk = uv[d.k.idx()],
@@ -188,10 +186,8 @@ Flip_candidate evaluate_flip(const Energy& energy, const Tr& tr, const typename 
   c.delta = (e1 + e2) - c.old_energy;
   if (!std::isfinite(c.delta)) c.delta = std::numeric_limits<double>::infinity();
   if (!c.decreases(tau)) return c; // status OK: counted as "no decrease"
-  double checked_length = 0;
-  c.status = tr.check_flip(d, checked_length);
+  c.status = tr.check_flip_with_length(d, n);
   if (c.status != Flip_status::OK) return c;
-  CGAL_assertion(checked_length == n);
   c.new_length = n;
   c.uv_convex = is_strictly_convex_uv_quad(P2(ui.x(), ui.y()), P2(uj.x(), uj.y()),
                                            P2(uk.x(), uk.y()), P2(ul.x(), ul.y()));
@@ -272,12 +268,12 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
       ++st.rejected_not_simple;
       return false;
     }
-    if (!c.uv_convex) {
-      ++st.rejected_uv_not_convex;
-      return false;
-    }
     if (!c.decreases(options.tau)) {
       ++st.rejected_no_decrease;
+      return false;
+    }
+    if (!c.uv_convex) {
+      ++st.rejected_uv_not_convex;
       return false;
     }
     if (st.flips == max_flips) {
@@ -320,7 +316,7 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
       const typename Tr::Diamond d = tr.diamond(e);
       const internal::Flip_candidate c =
           internal::evaluate_flip(energy, tr, d, uv, old_faces, options.tau);
-      if (c.status != Flip_status::OK || !c.uv_convex) return -1.0;
+      if (c.status != Flip_status::OK || !c.decreases(options.tau) || !c.uv_convex) return -1.0;
       return -c.delta - options.tau * c.magnitude; // > 0: worth flipping
     };
     auto update = [&](edge_descriptor e) {
