@@ -52,8 +52,10 @@ namespace Intrinsic_parameterization {
 /// - local step: R_t = `ARAP_energy::closest_rotation(J_t)`;
 /// - global step: L u = b(R) for both coordinates, L the intrinsic cotan
 ///   Laplacian with the smallest-index vertex that touches a nondegenerate
-///   triangle pinned at its current UV; L is factorized once per call, or
-///   not at all when `options.workspace` holds it for the same triangulation;
+///   triangle pinned at its current UV; L is factorized once per call, at
+///   the first global step (not at all when the start is already at the
+///   energy floor), or not at all when `options.workspace` holds it for the
+///   same triangulation;
 /// - acceleration: with `options.arap_anderson_depth` > 0, Anderson
 ///   acceleration of the local/global fixed-point map, an accelerated iterate
 ///   being kept only if its energy is below that of the plain step;
@@ -122,58 +124,63 @@ Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map
   const int nf = static_cast<int>(free_vertex.size());
   Optimizer_workspace local_workspace;
   Optimizer_workspace& ws = options.workspace ? *options.workspace : local_workspace;
-  if (!ws.laplacian.prepare(faces, free_index, nf, options.linear_solver, false,
-                            ws.mutable_statistics())) {
-    internal::fail(r, Optimizer_status::SOLVER_FAILED,
-                   "symbolic analysis of the cotan Laplacian failed");
-    r.seconds = timer.seconds();
-    return r;
-  }
-  internal::Face_matrix_assembler<1>& L = ws.laplacian.matrix();
-  Sparse_spd_solver& solver = ws.laplacian.solver();
-  // same faces as the last call in this workspace: its factorization holds
-  const bool refactorize = !(ws.laplacian.same_values() && solver.is_factorized());
-  if (refactorize) L.set_zero();
   std::vector<Eigen::Matrix<double, 3, 2>> B(faces.size());
   Eigen::MatrixXd rhs_pin = Eigen::MatrixXd::Zero(nf, 2);
+  std::vector<double> diagonal(nf, 0.0); // of the Laplacian, to find unconstrained rows
   for (std::size_t fi = 0; fi < faces.size(); ++fi) {
     const internal::Face_data& f = faces[fi];
     B[fi] = f.rest.is_degenerate() ? Eigen::Matrix<double, 3, 2>::Zero()
                                    : internal::scalar_gradient_operator(f.rest);
     const Eigen::Matrix3d K = internal::cotan_stiffness(f.rest);
-    if (refactorize) L.add(fi, K);
     for (int a = 0; a < 3; ++a) {
       const int ra = free_index[f.v[a]];
       if (ra < 0) continue;
+      diagonal[ra] += K(a, a);
       for (int b = 0; b < 3; ++b)
         if (free_index[f.v[b]] < 0) rhs_pin.row(ra) -= K(a, b) * uv[f.v[b]].transpose();
     }
   }
-  if (refactorize) {
-    const int bad = internal::first_unconstrained_row(L);
-    if (bad >= 0) {
-      ws.laplacian.invalidate_values();
+  for (int i = 0; i < nf; ++i)
+    if (!(diagonal[i] > 0)) {
       internal::fail(r, Optimizer_status::UNCONSTRAINED_VERTEX,
-                     "vertex " + std::to_string(free_vertex[bad]));
+                     "vertex " + std::to_string(free_vertex[i]));
       r.seconds = timer.seconds();
       return r;
     }
-    if (!solver.factorize(L.matrix())) {
+  // The factorized Laplacian, made on the first global step: a call that
+  // stops before any (a start at the energy floor, e.g. a developable
+  // surface, in every outer iteration of its alternation) skips the
+  // analysis and factorization. False with `r` failed if they fail.
+  Sparse_spd_solver* solver = nullptr;
+  auto factorize_laplacian = [&]() {
+    if (!ws.laplacian.prepare(faces, free_index, nf, options.linear_solver, false,
+                              ws.mutable_statistics()))
+      return internal::fail(r, Optimizer_status::SOLVER_FAILED,
+                            "symbolic analysis of the cotan Laplacian failed");
+    solver = &ws.laplacian.solver();
+    // same faces as the last factorization in this workspace: it holds
+    if (ws.laplacian.same_values() && solver->is_factorized()) {
+      ++ws.mutable_statistics().reused_factorizations;
+      return true;
+    }
+    internal::Face_matrix_assembler<1>& L = ws.laplacian.matrix();
+    L.set_zero();
+    for (std::size_t fi = 0; fi < faces.size(); ++fi)
+      L.add(fi, internal::cotan_stiffness(faces[fi].rest));
+    if (!solver->factorize(L.matrix())) {
       ws.laplacian.invalidate_values();
-      internal::fail(r, Optimizer_status::SOLVER_FAILED,
-                     std::string(linear_solver_name(solver.kind())) +
-                         " factorization of the cotan Laplacian failed");
-      r.seconds = timer.seconds();
-      return r;
+      return internal::fail(r, Optimizer_status::SOLVER_FAILED,
+                            std::string(linear_solver_name(solver->kind())) +
+                                " factorization of the cotan Laplacian failed");
     }
-  } else {
-    ++ws.mutable_statistics().reused_factorizations;
-  }
+    return true;
+  };
   double E = internal::raw_energy(energy, faces, uv);
   const double floor = 1e-12 * internal::surface_area(faces);
   r.energy_history.push_back(E);
   if (options.verbose)
-    log << "arap (" << linear_solver_name(solver.kind()) << "): start energy " << E
+    log << "arap (" << linear_solver_name(resolve_linear_solver(options.linear_solver))
+        << "): start energy " << E
         << (warm ? " (given UVs)" : "") << "\n";
   Eigen::MatrixXd rhs(nf, 2), G;
   // one local/global step from `from`: G = the global solution (free rows)
@@ -191,7 +198,7 @@ Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map
         if (ra >= 0) rhs.row(ra) += C.row(a);
       }
     }
-    return solver.solve(rhs, G);
+    return (solver || factorize_laplacian()) && solver->solve(rhs, G);
   };
   auto write = [&](const Eigen::MatrixXd& X, UV_map& out) {
     for (int i = 0; i < nf; ++i)
@@ -216,8 +223,9 @@ Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map
   if (stopped) r.converged = true;
   for (int it = 0; it < options.max_iterations && !stopped; ++it) {
     if (!local_global(uv)) {
-      internal::fail(r, Optimizer_status::SOLVER_FAILED,
-                     "non-finite solution at iteration " + std::to_string(it));
+      if (r.ok())
+        internal::fail(r, Optimizer_status::SOLVER_FAILED,
+                       "non-finite solution at iteration " + std::to_string(it));
       break;
     }
     write(G, uv_plain);
