@@ -180,8 +180,7 @@ Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map
   r.energy_history.push_back(E);
   if (options.verbose)
     log << "arap (" << linear_solver_name(resolve_linear_solver(options.linear_solver))
-        << "): start energy " << E
-        << (warm ? " (given UVs)" : "") << "\n";
+        << "): start energy " << E << (warm ? " (given UVs)" : "") << "\n";
   Eigen::MatrixXd rhs(nf, 2), G;
   // one local/global step from `from`: G = the global solution (free rows)
   auto local_global = [&](const UV_map& from) {
