@@ -73,9 +73,26 @@ endif()
 # Reference manual: `cmake --build build --target doc` (needs doxygen).
 find_package(Doxygen QUIET)
 if(DOXYGEN_FOUND)
+  find_program(IP_DOT_EXECUTABLE dot)
+  if(IP_DOT_EXECUTABLE)
+    set(IP_DOXYGEN_HAVE_DOT YES)
+  else()
+    set(IP_DOXYGEN_HAVE_DOT NO)
+  endif()
   configure_file(doc/Intrinsic_parameterization/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
   add_custom_target(doc COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
                     COMMENT "Building the manual with Doxygen" VERBATIM)
+  if(IP_BUILD_TESTS)
+    # the manual builds without a single Doxygen warning (same configuration,
+    # its own output directory)
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile_check
+         "@INCLUDE = ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile\n"
+         "OUTPUT_DIRECTORY = ${CMAKE_CURRENT_BINARY_DIR}/doc_check\n"
+         "WARN_AS_ERROR = FAIL_ON_WARNINGS\n")
+    add_test(NAME doc_without_warnings
+             COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile_check)
+    set_tests_properties(doc_without_warnings PROPERTIES LABELS "doc")
+  endif()
 endif()
 
 # Install the headers and an exported CMake package so that other projects can

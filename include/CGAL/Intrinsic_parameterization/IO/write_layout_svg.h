@@ -57,7 +57,7 @@ struct Svg_layout_options {
   /// Percentiles (in [0, 100]) of the finite scalars mapped to the ends of
   /// the colormap; values outside are clamped.
   double lower_percentile = 2.0, upper_percentile = 98.0;
-  /// Number of colour bins (one <path> each), in [1, 1024].
+  /// Number of colour bins (one SVG `path` element each), in [1, 1024].
   int color_bins = 64;
 };
 
