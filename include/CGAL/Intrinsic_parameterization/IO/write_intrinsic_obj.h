@@ -12,8 +12,8 @@
 //   - lines starting with '#' are comments, blank lines are ignored;
 //   - every other line is one edge: `i j length`, where i and j are the
 //     0-based indices of its end vertices (the order of the OBJ's `v` lines),
-//     i != j, and length is its intrinsic length (finite, > 0), written with
-//     17 significant digits so it reads back bit-exactly.
+//     i != j, and length is its intrinsic length (finite, > 0), written
+//     in the shortest form that reads back bit-exactly.
 //   - Every edge of every face is listed exactly once (as unordered pair) and
 //     no other edge: the triangulation is simple, an edge is identified by its
 //     two end vertices.
@@ -104,7 +104,6 @@ inline std::string file_name_part(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
-
 
 } // namespace internal
 
@@ -200,9 +199,7 @@ write_intrinsic_obj(const std::string& obj_path, const std::string& lengths_path
   }
 
   const std::string lengths_name = internal::file_name_part(lengths_path);
-  std::ostringstream obj;
-  obj.imbue(std::locale::classic());
-  obj << std::setprecision(17);
+  internal::Text_buffer obj;
   obj << "# intrinsic triangulation: faces are intrinsic, their 3D edge lengths are in "
       << lengths_name << "\n"
       << "# (the straight 3D triangles below are not the intrinsic ones; written by "
@@ -221,15 +218,13 @@ write_intrinsic_obj(const std::string& obj_path, const std::string& lengths_path
           << t[2] + 1 << '/' << t[2] + 1 << '\n';
   }
 
-  std::ostringstream len;
-  len.imbue(std::locale::classic());
-  len << std::setprecision(17);
+  internal::Text_buffer len;
   len << "# intrinsic edge lengths of the triangulation in " << internal::file_name_part(obj_path)
       << "\n"
       << "# format: one edge per line 'i j length'; i, j = 0-based vertex indices (order of the "
          "OBJ's v lines);\n"
-      << "# length = intrinsic (3D, on the surface) length, 17 significant digits; '#' starts "
-         "a comment line\n"
+      << "# length = intrinsic (3D, on the surface) length, written so that it reads back "
+         "exactly; '#' starts a comment line\n"
       << "# vertices " << n << " edges " << edge_lengths.size() << "\n";
   for (const auto& e : edge_lengths)
     len << std::get<0>(e) << ' ' << std::get<1>(e) << ' ' << std::get<2>(e) << '\n';

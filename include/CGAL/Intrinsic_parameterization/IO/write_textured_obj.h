@@ -8,7 +8,7 @@
 // Why the UVs are written raw: the distortion energies (harmonic, ARAP,
 // symmetric Dirichlet) depend on the UV scale, and the exported file is what
 // the independent evaluator (shared/tools/uv_energy.py) measures. So by
-// default `vt` are the UVs themselves, bit-exact (17 significant digits), and
+// default `vt` are the UVs themselves, bit-exact (written so that they read back exactly), and
 // the texture is a seamless tile that repeats once per UV unit: GL_REPEAT is
 // the default wrap mode of both viewers. The MTL uses no `map_Kd -s ...`
 // option to rescale instead, because MeshLab reads everything after `map_Kd `
@@ -66,23 +66,14 @@ struct Textured_obj_options {
   bool uv_scale_for_texture = false;
 };
 
-namespace internal {
-
-inline void set_up_number_stream(std::ostringstream& os) {
-  os.imbue(std::locale::classic());
-  os << std::setprecision(17);
-}
-
-} // namespace internal
-
 /// Writes `mesh` with the per-vertex UVs `uv` as a textured OBJ in the
 /// existing directory `dir`: `<basename>.obj` (`mtllib`, `v x y z`, one
 /// `vt u v` per vertex in the same order, `usemtl`, `f a/a b/b c/c`, 1-based,
 /// vertices numbered in the order of `vertices(mesh)`), `<basename>.mtl`
 /// (material with `map_Kd <texture_filename>`) and, if
-/// `options.write_texture`, the checker PNG. Coordinates are written with 17
-/// significant digits, so they read back exactly. Polygonal faces are written
-/// as they are (the evaluator uv_energy.py needs triangles).
+/// `options.write_texture`, the checker PNG. Coordinates are written in the
+/// shortest form that reads back exactly (at most 17 significant digits). Polygonal faces are
+/// written as they are (the evaluator uv_energy.py needs triangles).
 ///
 /// \tparam Point_3 the point type of the `Surface_mesh`
 /// \tparam UVMap a readable property map from
@@ -157,8 +148,7 @@ bool write_textured_obj(const std::string& dir, const CGAL::Surface_mesh<Point_3
 
   const std::string obj_name = options.basename + ".obj";
   const std::string mtl_name = options.basename + ".mtl";
-  std::ostringstream obj;
-  internal::set_up_number_stream(obj);
+  internal::Text_buffer obj;
   obj << "# Intrinsic_parameterization: mesh with per-vertex UVs\n";
   obj << "# vertices " << nv << " faces " << mesh.number_of_faces() << "\n";
   if (options.uv_scale_for_texture)
@@ -186,8 +176,7 @@ bool write_textured_obj(const std::string& dir, const CGAL::Surface_mesh<Point_3
     obj << '\n';
   }
 
-  std::ostringstream mtl;
-  internal::set_up_number_stream(mtl);
+  internal::Text_buffer mtl;
   mtl << "# Intrinsic_parameterization: checker material for " << obj_name << "\n"
       << "newmtl " << options.material_name << "\n"
       << "Ka 0 0 0\n"
