@@ -8,10 +8,10 @@
 // ordering, ARAP's factorized Laplacian and Newton's choice of Hessian. A
 // call on an unchanged triangulation reuses the analysis (and ARAP's whole
 // factorization); a call after flips (same vertices, a few faces changed)
-// rebuilds the pattern and analyses it with the old ordering while it stays
-// good (ARAP's Laplacian, large Newton systems), which skips the ordering
-// step, or with a new one. Results are those of a fresh call up to rounding
-// (a different elimination order).
+// rebuilds the pattern and analyses it with a cheap AMD ordering or, for
+// large Newton systems, with the old nested-dissection ordering while it
+// stays good, which skips the expensive ordering step. Results are those of
+// a fresh call up to rounding (a different elimination order).
 
 #ifndef CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_OPTIMIZER_WORKSPACE_H
 #define CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_OPTIMIZER_WORKSPACE_H
@@ -72,12 +72,10 @@ class Reusable_system {
     for (std::size_t i = 0; i < faces.size(); ++i)
       m_corners[i] = faces[i].v;
     store_values(faces);
-    // Newton tries the old ordering only on large systems, where a new
-    // nested-dissection ordering costs about a factorization: below that a
-    // new one costs about half a factorization (11 vs 22 ms on a 10k x 10k
-    // Newton matrix), and the kept one, even when it passes the fill test,
-    // makes each factorization dearer (+11% fill, +40% flops after a pass
-    // of 63 flips on optcuts_face_f10000). Flips across a separator
+    // Newton tries the old ordering only where a new one would be by
+    // nested dissection: an AMD ordering costs little more than an analysis
+    // with a given one (4.5 vs 3 ms on a 10k-face Newton matrix), and the
+    // kept one rarely passes the fill test there. Flips across a separator
     // of a nested-dissection ordering can make the old ordering fill the
     // factor many times over (3.7x predicted, 10x the factorization time,
     // after 3056 flips on a 10k-face mesh), so the kept ordering is used
@@ -85,14 +83,16 @@ class Reusable_system {
     // of the last computed ordering. ARAP's Laplacian, factorized once per
     // call and then only used for solves, keeps its AMD ordering in the
     // same way (an analysis with it costs a third of a new AMD one there).
-    if (!ordering.empty() && (!m_many || n_free > min_kept_ordering_size) &&
+    if (!ordering.empty() && (!m_many || use_nested_dissection(n_free, true)) &&
         m_solver->analyze_pattern(m_matrix.matrix(), ordering) &&
         m_solver->predicted_fill() <= max_fill_growth * m_fresh_fill) {
       ++stats.reordered_analyses;
       return true;
     }
     ++stats.analyses;
-    if (!m_solver->analyze_pattern(m_matrix.matrix(), use_nested_dissection(n_free))) return false;
+    if (!m_solver->analyze_pattern(m_matrix.matrix(),
+                                   use_nested_dissection(n_free, !ordering.empty())))
+      return false;
     m_fresh_fill = m_solver->predicted_fill();
     return true;
   }
@@ -143,21 +143,18 @@ class Reusable_system {
   // (180 ms for a 48k x 48k Newton matrix), an analysis with the kept one a
   // tenth of that.
   static constexpr double max_fill_growth = 1.25;
-  // Newton systems on which the kept ordering is tried after flips.
-  static constexpr int min_kept_ordering_size = 30000;
   // Whether a computed ordering is by nested dissection rather than AMD
   // (Newton; ARAP's Laplacian always uses AMD). Measured with CHOLMOD
   // simplicial on the 2n x 2n Newton matrices of corpus meshes: AMD's
-  // analysis is 4-8 times faster than nested dissection's (which costs half
-  // a numeric factorization at 5k vertices, one to two on larger meshes);
-  // its factor is as fast to compute up to ~3000 vertices, 20-30% slower
-  // (+45% flops) from 5k to 17k vertices and 2.4 times slower at 32k. A
-  // first analysis serves a whole Newton solve, one after flips the one to
-  // three factorizations until the next flip pass, which is still enough
-  // for nested dissection to pay: symmetric Dirichlet alternation 4-8%
-  // faster than with AMD after flips on optcuts_face_f10000,
-  // optcuts_hencky_f20000 and optcuts_circular_box_f20000 (same energies).
-  bool use_nested_dissection(int n_free) const { return m_many && n_free > 6000; }
+  // analysis is 4-8 times faster than nested dissection's (which costs one
+  // to two numeric factorizations); its factor is as fast to compute up to
+  // ~3000 vertices, 20-30% slower from 5k to 17k vertices and 2.4 times
+  // slower at 32k. A first analysis serves a whole Newton solve, one after
+  // flips the one to three factorizations until the next flip pass.
+  bool use_nested_dissection(int n_free, bool after_flips) const {
+    if (!m_many) return false;
+    return n_free > (after_flips ? 30000 : 6000);
+  }
 };
 
 } // namespace internal
