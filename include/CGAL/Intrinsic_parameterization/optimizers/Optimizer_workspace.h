@@ -150,7 +150,10 @@ class Reusable_system {
   // to two numeric factorizations); its factor is as fast to compute up to
   // ~3000 vertices, 20-30% slower from 5k to 17k vertices and 2.4 times
   // slower at 32k. A first analysis serves a whole Newton solve, one after
-  // flips the one to three factorizations until the next flip pass.
+  // flips the one to three factorizations until the next flip pass: nested
+  // dissection after flips from 3k vertices on made the symmetric Dirichlet
+  // alternation slower (median 1.13x over the 32 corpus meshes of 6k-27k
+  // faces, the same energies).
   bool use_nested_dissection(int n_free, bool after_flips) const {
     if (!m_many) return false;
     return n_free > (after_flips ? 30000 : 6000);
