@@ -324,6 +324,12 @@ class Common_subdivision_builder {
     std::uint32_t id; // crossing id
     bool forward;     // x == halfedge(edge(x))
   };
+  // An arc of the fan at u = source(s) across next(s): input halfedge q (CCW
+  // index at u), crossing next(s) at `slot` from its source.
+  struct Fan_arc {
+    std::uint32_t s, u, q;
+    int slot;
+  };
 
  public:
   Common_subdivision_builder(const TriangleMesh& tm, VertexPointMap vpm, const Tr& tr, const NC& nc,
@@ -585,18 +591,30 @@ class Common_subdivision_builder {
     strip.reserve(64);
     // Fans (arcs from a corner across the opposite side; at most one corner of a
     // face has them) cross that side more often than the two others together:
-    // found from the crossed halfedges alone, in one pass over the edges.
+    // found from the crossed halfedges alone, in one pass over the edges. Their
+    // arcs are listed first and traced after (see trace_fans()).
+    std::vector<Fan_arc> arcs;
+    // (two per traced input edge, one at each end)
+    arcs.reserve(2 * (n_in_edges - (std::min)(n_in_edges, m_input_edges_in_tr)));
+    halfedge_descriptor inconsistent; // the first fan face of no arc system, if any
     const std::size_t ne = m_m.number_of_edges();
-    for (std::size_t e = 0; e < ne; ++e) {
+    for (std::size_t e = 0; e < ne && inconsistent == halfedge_descriptor(); ++e) {
       if (m_off[e + 1] == m_off[e]) continue; // uncrossed
       for (int side = 0; side < 2; ++side) {
         const halfedge_descriptor x(static_cast<TM_size>(2 * e + side));
         if (m_m.is_border(x)) continue;
         const halfedge_descriptor s = m_m.prev(x); // leaves the corner opposite x
         if (m_nc.crossings(x) <= m_nc.crossings(s) + m_nc.crossings(m_m.next(x))) continue;
-        if (!trace_fans(s, strip, traced)) return false;
+        if (!list_fan(s, arcs)) {
+          inconsistent = s;
+          break;
+        }
       }
     }
+    if (!trace_fans(arcs, strip, traced)) return false;
+    if (inconsistent != halfedge_descriptor())
+      return error("intrinsic face " + std::to_string(m_m.face(inconsistent).idx()) +
+                   ": crossing numbers of no arc system");
     if (traced + m_input_edges_in_tr != n_in_edges)
       return error(
           std::to_string(n_in_edges - (std::min)(n_in_edges, traced + m_input_edges_in_tr)) +
@@ -604,8 +622,10 @@ class Common_subdivision_builder {
     // every slot reached (each at most once: m_walk counts them); keep the order
     // along every intrinsic edge crossed more than once (exact from the slots)
     if (m_walk != m_total) return error("a crossing slot was not reached by any input edge");
-    for (std::size_t e = 0; e + 1 < m_off.size(); ++e)
-      for (std::size_t c = m_off[e] + 1; c < m_off[e + 1]; ++c)
+    // (the slots of an edge are consecutive: a crossing follows the previous
+    // one on its edge when both are on the same edge)
+    for (std::size_t c = 1; c < m_total; ++c)
+      if (cr[c].intrinsic_edge == cr[c - 1].intrinsic_edge)
         if (cr[c].intrinsic_parameter < cr[c - 1].intrinsic_parameter) {
           cr[c].intrinsic_parameter = cr[c - 1].intrinsic_parameter;
           ++out.m_stats.clamped_parameters;
@@ -613,30 +633,54 @@ class Common_subdivision_builder {
     return true;
   }
 
-  // Traces the input edges of the fans at source(s) across the side next(s) of
-  // face(s) (those whose other end has the higher index).
-  bool trace_fans(halfedge_descriptor s, std::vector<Strip_crossing>& strip, std::size_t& traced) {
+  // Lists the arcs of the fan at source(s) across the side next(s) of face(s);
+  // false if the face's crossing numbers are of no arc system.
+  bool list_fan(halfedge_descriptor s, std::vector<Fan_arc>& arcs) const {
     Corner_counts cc;
-    if (!m_nc.corner_counts(s, cc))
-      return error("intrinsic face " + std::to_string(m_m.face(s).idx()) +
-                   ": crossing numbers of no arc system");
-    const std::size_t n_in_edges = m_nc.number_of_input_edges();
+    if (!m_nc.corner_counts(s, cc)) return false;
     // (sources as targets of the face's halfedges: their records are at hand)
     const vertex_descriptor u = m_m.target(m_m.prev(s));
     const std::size_t du = m_nc.input_degree(u);
     const std::size_t base = m_nc.roundabout(s) + (m_nc.n(s) == -1 ? 1 : 0);
     for (int t = 0; t < cc.fan[0]; ++t) {
       const std::size_t q = wrap(base + static_cast<std::size_t>(t), du);
-      const std::size_t H = m_nc.input_halfedge_id(u, q);
+      arcs.push_back({static_cast<std::uint32_t>(s.idx()), static_cast<std::uint32_t>(u.idx()),
+                      static_cast<std::uint32_t>(q), cc.cut[1] + t});
+    }
+    return true;
+  }
+
+  // Traces the input edges of the listed fan arcs (in their order) whose other
+  // end has the higher index. Which ones those are is read for all arcs
+  // first: the input halfedge records of the corners are scattered in memory,
+  // and these independent reads overlap, where reading each one just before
+  // its trace waited for it every time.
+  bool trace_fans(std::vector<Fan_arc>& arcs, std::vector<Strip_crossing>& strip,
+                  std::size_t& traced) {
+    // keep those traced from here, in order, without a branch per arc (which
+    // way it goes is as good as random)
+    std::size_t kept = 0;
+    for (const Fan_arc& a : arcs) {
+      arcs[kept] = a;
+      kept += m_nc.input_halfedge(m_nc.input_halfedge_id(vertex_descriptor(a.u), a.q)).target >= a.u
+                  ? 1
+                  : 0;
+    }
+    arcs.resize(kept);
+    const std::size_t n_in_edges = m_nc.number_of_input_edges();
+    for (const Fan_arc& a : arcs) {
+      const halfedge_descriptor s(static_cast<TM_size>(a.s));
+      const vertex_descriptor u(static_cast<TM_size>(a.u));
+      const std::size_t H = m_nc.input_halfedge_id(u, a.q);
       const typename NC::Input_halfedge ih = m_nc.input_halfedge(H);
-      if (ih.target < u.idx()) continue; // traced from the other end
       if (ih.edge >= n_in_edges || ih.target >= m_nv)
         return error("input halfedge " + std::to_string(H) + " is out of range");
       if (m_out.m_edge_count[ih.edge] != 0)
         return error("input edge " + std::to_string(ih.edge) + " found twice");
       // the input face right of u->w lies left of the previous CCW input halfedge at u
-      const std::size_t H_right = m_nc.input_halfedge_id(u, q == 0 ? du - 1 : q - 1);
-      if (!trace(s, cc, t, ih, H_right, strip)) return false;
+      const std::size_t du = m_nc.input_degree(u);
+      const std::size_t H_right = m_nc.input_halfedge_id(u, a.q == 0 ? du - 1 : a.q - 1);
+      if (!trace(s, a.slot, ih, H_right, strip)) return false;
       ++traced;
     }
     return true;
@@ -655,9 +699,10 @@ class Common_subdivision_builder {
                  " violates the strict triangle inequality: it cannot be laid out");
   }
 
-  bool trace(halfedge_descriptor h, const Corner_counts& cc0, int t,
-             const typename NC::Input_halfedge& ih, std::size_t H_right,
-             std::vector<Strip_crossing>& strip) {
+  // Traces the input halfedge `ih` from u = source(h), crossing next(h) first,
+  // at `slot` from its source.
+  bool trace(halfedge_descriptor h, int slot, const typename NC::Input_halfedge& ih,
+             std::size_t H_right, std::vector<Strip_crossing>& strip) {
     const vertex_descriptor u = m_m.target(m_m.prev(h));
     const std::size_t w = ih.target;
     const std::size_t H_opp = ih.opposite;
@@ -671,16 +716,17 @@ class Common_subdivision_builder {
     Common_subdivision::Crossing_record* cr = out.m_crossings.data();
     strip.clear();
 
-    // first face (u, a, b): the arc leaves through a->b at slot cut(a) + t from a
-    const std::array<double, 3> l0 = m_tr.face_lengths(h);
-    if (!is_valid_triangle(l0[0], l0[1], l0[2])) return invalid_triangle(h);
-    const Sub_v2 U{0, 0};
-    const Sub_v2 A{l0[0], 0};
-    const Sub_v2 B0 = sub_unit_apex(l0[0], l0[1], l0[2]);
-    const Sub_v2 B{B0.x * A.x, B0.y * A.x};
+    // first face (u, a, b): the arc leaves through a->b at `slot` from a (cut(a) + t
+    // for arc t of the fan)
     halfedge_descriptor x = m_m.next(h);
+    const double l0 = m_tr.length(h), l1 = m_tr.length(x), l2 = m_tr.length(m_m.prev(h));
+    if (!is_valid_triangle(l0, l1, l2)) return invalid_triangle(h);
+    const Sub_v2 U{0, 0};
+    const Sub_v2 A{l0, 0};
+    const Sub_v2 B0 = sub_unit_apex(l0, l1, l2);
+    const Sub_v2 B{B0.x * A.x, B0.y * A.x};
     Sub_v2 xs = A, xt = B;
-    int px = cc0.cut[1] + t;
+    int px = slot;
     Sub_v2 W{0, 0};
     for (std::size_t step = 0;; ++step) {
       const int nx = m_nc.crossings(x);
@@ -710,15 +756,16 @@ class Common_subdivision_builder {
       const Sub_v2 gs = xt, gt = xs;
       // apex of face(g) from the unfolded source and target of g (gt - gs has the
       // intrinsic length of g up to rounding)
-      const std::array<double, 3> l = m_tr.face_lengths(g);
-      if (!is_valid_triangle(l[0], l[1], l[2])) return invalid_triangle(g);
-      const Sub_v2 L = sub_unit_apex(l[0], l[1], l[2]);
+      // (prev(g), not next(next(g)): read with next(g), not after it)
+      const halfedge_descriptor gn = m_m.next(g), gp = m_m.prev(g);
+      const double l0 = m_tr.length(g), l1 = m_tr.length(gn), l2 = m_tr.length(gp);
+      if (!is_valid_triangle(l0, l1, l2)) return invalid_triangle(g);
+      const Sub_v2 L = sub_unit_apex(l0, l1, l2);
       const Sub_v2 d = gt - gs;
       const Sub_v2 C{gs.x + L.x * d.x - L.y * d.y, gs.y + L.x * d.y + L.y * d.x};
       if (!std::isfinite(static_cast<double>(C.x)) || !std::isfinite(static_cast<double>(C.y)))
         return error("intrinsic face " + std::to_string(m_m.face(g).idx()) +
                      " could not be laid out while tracing input edge " + std::to_string(in_edge));
-      const halfedge_descriptor gn = m_m.next(g), gp = m_m.next(gn);
       Corner_counts cc;
       if (!internal::corner_counts(nx, m_nc.n(gn), m_nc.n(gp), cc))
         return error("intrinsic face " + std::to_string(m_m.face(g).idx()) +
@@ -834,10 +881,11 @@ class Common_subdivision_builder {
   }
   // subdivision halfedge along x on its segment s (0..n⁺(x)) counted from source(x)
   std::uint32_t seg(halfedge_descriptor x, int s) const {
+    // (segment n⁺ - s from source(halfedge(e)) if x is its opposite: e + off[e + 1] - s)
     const std::size_t e = x.idx() / 2;
-    const int n = m_nc.crossings(x);
-    const std::size_t id = e + m_off[e] + static_cast<std::size_t>(forward(x) ? s : n - s);
-    return static_cast<std::uint32_t>(2 * id + (forward(x) ? 0 : 1));
+    if (forward(x))
+      return static_cast<std::uint32_t>(2 * (e + m_off[e] + static_cast<std::size_t>(s)));
+    return static_cast<std::uint32_t>(2 * (e + m_off[e + 1] - static_cast<std::size_t>(s)) + 1);
   }
   // the same for an uncrossed side (its only segment)
   std::uint32_t seg0(halfedge_descriptor x) const {
@@ -942,7 +990,7 @@ class Common_subdivision_builder {
     for (std::size_t fi = 0; fi < nf; ++fi) {
       const face_descriptor f(static_cast<TM_size>(fi));
       halfedge_descriptor g = m_m.halfedge(f);
-      const halfedge_descriptor g0 = g, gn0 = m_m.next(g0), gp0 = m_m.next(gn0);
+      const halfedge_descriptor g0 = g, gn0 = m_m.next(g0), gp0 = m_m.prev(g0);
       {
         const halfedge_descriptor gn = gn0, gp = gp0;
         if (m_nc.n(g) <= 0 && m_nc.n(gn) <= 0 && m_nc.n(gp) <= 0) {
@@ -1045,32 +1093,35 @@ class Common_subdivision_builder {
     auto fwd = [](std::size_t id) { return static_cast<std::uint32_t>(2 * id); };
     auto rev = [](std::size_t id) { return static_cast<std::uint32_t>(2 * id + 1); };
     std::uint32_t pv[6], pe[6];
-    const struct {
-      std::uint32_t v;
-      halfedge_descriptor out, in;
-      int c, n_in;
-      std::size_t arcs;
-    } corners[3] = {
-        {A, g, gp, cA, nCA, arcA}, {B, gn, g, cB, nAB, arcB}, {C, gp, gn, cC, nBC, arcC}};
-    for (const auto& k : corners) {
-      if (k.c == 0) continue;
-      pv[0] = k.v;
-      pv[1] = pt(k.out, 0);
-      pv[2] = pt(k.in, k.n_in - 1);
-      pe[0] = seg(k.out, 0);
-      pe[1] = fwd(k.arcs);
-      pe[2] = seg(k.in, k.n_in);
-      if (!piece(pv, pe, 3, k.out, 0, f)) return false;
-      for (int i = 0; i + 1 < k.c; ++i) {
-        pv[0] = pt(k.out, i);
-        pv[1] = pt(k.out, i + 1);
-        pv[2] = pt(k.in, k.n_in - 2 - i);
-        pv[3] = pt(k.in, k.n_in - 1 - i);
-        pe[0] = seg(k.out, i + 1);
-        pe[1] = fwd(k.arcs + i + 1);
-        pe[2] = seg(k.in, k.n_in - 1 - i);
-        pe[3] = rev(k.arcs + i);
-        if (!piece(pv, pe, 4, k.out, i + 1, f)) return false;
+    // the pieces cutting corners (none in most crossed faces: single fans)
+    if (cA > 0 || cB > 0 || cC > 0) {
+      const struct {
+        std::uint32_t v;
+        halfedge_descriptor out, in;
+        int c, n_in;
+        std::size_t arcs;
+      } corners[3] = {
+          {A, g, gp, cA, nCA, arcA}, {B, gn, g, cB, nAB, arcB}, {C, gp, gn, cC, nBC, arcC}};
+      for (const auto& k : corners) {
+        if (k.c == 0) continue;
+        pv[0] = k.v;
+        pv[1] = pt(k.out, 0);
+        pv[2] = pt(k.in, k.n_in - 1);
+        pe[0] = seg(k.out, 0);
+        pe[1] = fwd(k.arcs);
+        pe[2] = seg(k.in, k.n_in);
+        if (!piece(pv, pe, 3, k.out, 0, f)) return false;
+        for (int i = 0; i + 1 < k.c; ++i) {
+          pv[0] = pt(k.out, i);
+          pv[1] = pt(k.out, i + 1);
+          pv[2] = pt(k.in, k.n_in - 2 - i);
+          pv[3] = pt(k.in, k.n_in - 1 - i);
+          pe[0] = seg(k.out, i + 1);
+          pe[1] = fwd(k.arcs + i + 1);
+          pe[2] = seg(k.in, k.n_in - 1 - i);
+          pe[3] = rev(k.arcs + i);
+          if (!piece(pv, pe, 4, k.out, i + 1, f)) return false;
+        }
       }
     }
     int m = 0;

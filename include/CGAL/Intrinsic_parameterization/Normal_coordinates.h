@@ -186,8 +186,8 @@ class Normal_coordinates : public Intrinsic_triangulation<GeomTraits>::Flip_obse
   /// inconsistent numbers.
   bool corner_counts(halfedge_descriptor h, internal::Corner_counts& cc) const {
     const Triangle_mesh& m = m_tr->mesh();
-    const halfedge_descriptor hn = m.next(h);
-    return internal::corner_counts(n(h), n(hn), n(m.next(hn)), cc);
+    // (prev(h) = next(next(h)) in a triangle, read along with next(h))
+    return internal::corner_counts(n(h), n(m.next(h)), n(m.prev(h)), cc);
   }
 
   // --- input connectivity -------------------------------------------------
