@@ -423,8 +423,11 @@ class Common_subdivision_builder {
     typedef typename CGAL::Kernel_traits<In_point>::Kernel In_kernel;
     CGAL::Cartesian_converter<In_kernel, Common_subdivision::Kernel> to_out;
     const std::size_t nv = m_nv;
-    const std::size_t count =
-        static_cast<std::size_t>(std::distance(vertices(m_tm).begin(), vertices(m_tm).end()));
+    std::size_t count;
+    if constexpr (Subdivision_is_surface_mesh<TriangleMesh>::value)
+      count = m_tm.number_of_vertices(); // (those of vertices(tm), without a walk over them)
+    else
+      count = static_cast<std::size_t>(std::distance(vertices(m_tm).begin(), vertices(m_tm).end()));
     if (count != nv)
       return error("the input mesh has " + std::to_string(count) +
                    " vertices, the intrinsic triangulation " + std::to_string(nv));
@@ -1070,10 +1073,11 @@ class Common_subdivision_builder {
     for (std::size_t c = 0; c < m_total; ++c)
       mesh.set_halfedge(Out_vertex(static_cast<Out_size>(m_nv + c)),
                         Out_halfedge(static_cast<Out_size>(2 * (cr[c].intrinsic_edge + c))));
-    // every halfedge must now be linked
+    // every halfedge must now be linked (its next is set: its target, never null,
+    // is set along with it, by triangle() or above)
     for (Out_size i = 0; i < static_cast<Out_size>(2 * nedges); ++i) {
       const Out_halfedge h(i);
-      if (mesh.next(h) == Out_mesh::null_halfedge() || mesh.target(h) == Out_mesh::null_vertex())
+      if (mesh.next(h) == Out_mesh::null_halfedge())
         return error("subdivision halfedge " + std::to_string(i) +
                      " was not linked (internal error)");
     }
