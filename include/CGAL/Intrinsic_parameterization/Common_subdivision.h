@@ -370,6 +370,11 @@ class Common_subdivision_builder {
     m_out.m_error = s;
     return false;
   }
+  // "intrinsic face f" followed by `what` (kept out of the hot functions, which
+  // stay small)
+  bool face_error(std::size_t f, const char* what) {
+    return error("intrinsic face " + std::to_string(f) + what);
+  }
 
   // ---------------------------------------------------------------------------
   bool check_input() {
@@ -616,8 +621,7 @@ class Common_subdivision_builder {
     }
     if (!trace_fans(arcs, strip, traced)) return false;
     if (inconsistent != halfedge_descriptor())
-      return error("intrinsic face " + std::to_string(m_m.face(inconsistent).idx()) +
-                   ": crossing numbers of no arc system");
+      return face_error(m_m.face(inconsistent).idx(), ": crossing numbers of no arc system");
     if (traced + m_input_edges_in_tr != n_in_edges)
       return error(
           std::to_string(n_in_edges - (std::min)(n_in_edges, traced + m_input_edges_in_tr)) +
@@ -698,8 +702,8 @@ class Common_subdivision_builder {
   }
 
   bool invalid_triangle(halfedge_descriptor g) {
-    return error("intrinsic face " + std::to_string(m_m.face(g).idx()) +
-                 " violates the strict triangle inequality: it cannot be laid out");
+    return face_error(m_m.face(g).idx(),
+                      " violates the strict triangle inequality: it cannot be laid out");
   }
 
   // Traces the input halfedge `ih` from u = source(h), crossing next(h) first,
@@ -771,8 +775,7 @@ class Common_subdivision_builder {
                      " could not be laid out while tracing input edge " + std::to_string(in_edge));
       Corner_counts cc;
       if (!internal::corner_counts(nx, m_nc.n(gn), m_nc.n(gp), cc))
-        return error("intrinsic face " + std::to_string(m_m.face(g).idx()) +
-                     ": crossing numbers of no arc system");
+        return face_error(m_m.face(g).idx(), ": crossing numbers of no arc system");
       const int cA = cc.cut[0], eC = cc.fan[2];
       if (p < cA) { // cut corner source(g): leave through apex -> source(g)
         x = gp;
@@ -959,13 +962,12 @@ class Common_subdivision_builder {
              std::size_t f) {
     const std::size_t in_face = segment_face(x, s);
     if (in_face == npos)
-      return error("intrinsic face " + std::to_string(f) +
-                   ": a piece was assigned to the border (inconsistent normal coordinates)");
+      return face_error(f,
+                        ": a piece was assigned to the border (inconsistent normal coordinates)");
     std::uint32_t diag_prev = 0; // halfedge p0 -> p_i of the previous fan diagonal
     for (int i = 1; i + 1 < m; ++i) {
       if (m_next_face >= m_nfaces || (i + 2 < m && m_next_inner >= m_inner_end))
-        return error("intrinsic face " + std::to_string(f) +
-                     ": pieces do not match the crossing counts (internal error)");
+        return face_error(f, ": pieces do not match the crossing counts (internal error)");
       const std::uint32_t e0 = i == 1 ? pe[0] : diag_prev;
       const std::uint32_t e1 = pe[i];
       std::uint32_t e2;
@@ -1006,13 +1008,11 @@ class Common_subdivision_builder {
               A != m_nc.input_face_vertex(fi, 2)) {
             in_face = segment_face(g, 0);
             if (in_face == npos)
-              return error("intrinsic face " + std::to_string(fi) +
-                           ": a piece was assigned to the border (inconsistent normal "
-                           "coordinates)");
+              return face_error(fi, ": a piece was assigned to the border (inconsistent normal "
+                                    "coordinates)");
           }
           if (m_next_face >= m_nfaces)
-            return error("intrinsic face " + std::to_string(fi) +
-                         ": pieces do not match the crossing counts (internal error)");
+            return face_error(fi, ": pieces do not match the crossing counts (internal error)");
           // (the area of an input face was tested in check_input())
           triangle(seg0(g), seg0(gn), seg0(gp), A, B, C, in_face, fi, m_input_float_degenerate);
           continue;
@@ -1020,8 +1020,7 @@ class Common_subdivision_builder {
       }
       Corner_counts cc;
       if (!m_nc.corner_counts(g, cc))
-        return error("intrinsic face " + std::to_string(f.idx()) +
-                     ": crossing numbers of no arc system");
+        return face_error(f.idx(), ": crossing numbers of no arc system");
       // rotate so that fans, if any, start at the apex (corner 2): the corner
       // counts rotate with the corners
       const int r = cc.fan[0] > 0 ? 1 : cc.fan[1] > 0 ? 2 : 0;
@@ -1038,8 +1037,7 @@ class Common_subdivision_builder {
           static_cast<std::size_t>(m_nc.crossings(g0) + m_nc.crossings(gn0) + m_nc.crossings(gp0));
       if (!slice(f.idx(), g, cc)) return false;
       if (m_next_inner != m_inner_end)
-        return error("intrinsic face " + std::to_string(f.idx()) +
-                     ": pieces do not match the crossing counts (internal error)");
+        return face_error(f.idx(), ": pieces do not match the crossing counts (internal error)");
     }
     if (m_next_face != m_nfaces)
       return error("the pieces do not match the crossing counts (internal error)");
