@@ -8,9 +8,9 @@
 // Why the UVs are written raw: the distortion energies (harmonic, ARAP,
 // symmetric Dirichlet) depend on the UV scale, and the exported file is what
 // the independent evaluator (shared/tools/uv_energy.py) measures. So by
-// default `vt` are the UVs themselves, bit-exact (written so that they read back exactly), and
-// the texture is a seamless tile that repeats once per UV unit: GL_REPEAT is
-// the default wrap mode of both viewers. The MTL uses no `map_Kd -s ...`
+// default `vt` are the UVs themselves, written so that they read back
+// bit-exactly, and the texture is a seamless tile that repeats once per UV
+// unit: GL_REPEAT is the default wrap mode of both viewers. The MTL uses no `map_Kd -s ...`
 // option to rescale instead, because MeshLab reads everything after `map_Kd `
 // as the file name. For meshes far from unit size, the option
 // `uv_scale_for_texture` maps the UVs into [0,1]² by a similarity (one
@@ -33,7 +33,6 @@
 #include <array>
 #include <cmath>
 #include <fstream>
-#include <iomanip>
 #include <limits>
 #include <locale>
 #include <sstream>
@@ -72,8 +71,9 @@ struct Textured_obj_options {
 /// vertices numbered in the order of `vertices(mesh)`), `<basename>.mtl`
 /// (material with `map_Kd <texture_filename>`) and, if
 /// `options.write_texture`, the checker PNG. Coordinates are written in the
-/// shortest form that reads back exactly (at most 17 significant digits). Polygonal faces are
-/// written as they are (the evaluator uv_energy.py needs triangles).
+/// shortest form that reads back exactly (at most 17 significant digits).
+/// Polygonal faces are written as they are (the evaluator uv_energy.py needs
+/// triangles).
 ///
 /// \tparam Point_3 the point type of the `Surface_mesh`
 /// \tparam UVMap a readable property map from

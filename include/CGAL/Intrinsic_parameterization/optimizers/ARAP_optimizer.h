@@ -125,19 +125,20 @@ Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map
   Optimizer_workspace local_workspace;
   Optimizer_workspace& ws = options.workspace ? *options.workspace : local_workspace;
   std::vector<Eigen::Matrix<double, 3, 2>> B(faces.size());
+  std::vector<Eigen::Matrix3d> K(faces.size()); // cotan stiffness, also for the factorization
   Eigen::MatrixXd rhs_pin = Eigen::MatrixXd::Zero(nf, 2);
   std::vector<double> diagonal(nf, 0.0); // of the Laplacian, to find unconstrained rows
   for (std::size_t fi = 0; fi < faces.size(); ++fi) {
     const internal::Face_data& f = faces[fi];
     B[fi] = f.rest.is_degenerate() ? Eigen::Matrix<double, 3, 2>::Zero()
                                    : internal::scalar_gradient_operator(f.rest);
-    const Eigen::Matrix3d K = internal::cotan_stiffness(f.rest);
+    K[fi] = internal::cotan_stiffness(f.rest);
     for (int a = 0; a < 3; ++a) {
       const int ra = free_index[f.v[a]];
       if (ra < 0) continue;
-      diagonal[ra] += K(a, a);
+      diagonal[ra] += K[fi](a, a);
       for (int b = 0; b < 3; ++b)
-        if (free_index[f.v[b]] < 0) rhs_pin.row(ra) -= K(a, b) * uv[f.v[b]].transpose();
+        if (free_index[f.v[b]] < 0) rhs_pin.row(ra) -= K[fi](a, b) * uv[f.v[b]].transpose();
     }
   }
   for (int i = 0; i < nf; ++i)
@@ -166,7 +167,7 @@ Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map
     internal::Face_matrix_assembler<1>& L = ws.laplacian.matrix();
     L.set_zero();
     for (std::size_t fi = 0; fi < faces.size(); ++fi)
-      L.add(fi, internal::cotan_stiffness(faces[fi].rest));
+      L.add(fi, K[fi]);
     if (!solver->factorize(L.matrix())) {
       ws.laplacian.invalidate_values();
       return internal::fail(r, Optimizer_status::SOLVER_FAILED,
