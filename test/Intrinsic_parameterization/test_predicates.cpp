@@ -497,10 +497,16 @@ BOOST_AUTO_TEST_CASE(adversarial_against_core_expr) {
   while (cases.size() < std::max<std::size_t>(12000, a.all.size() + 5000))
     cases.push_back(random_diamond(rng));
   std::size_t disagreements = 0, rational_disagreements = 0, naive_mistakes = 0, fallbacks = 0,
-              zeros = 0, exactly_flat = 0;
+              zeros = 0, exactly_flat = 0, non_delaunay = 0, non_delaunay_not_convex = 0;
   for (const Diamond& d : cases) {
     const Answer ref = core_reference(d);
     const Answer got = predicates_answer(d);
+    // a non-Delaunay edge's diamond is strictly convex (the angles at i and j
+    // sum to 2π − (α + β) < π): planar Delaunay flipping skips that test
+    if (ref.delaunay == CGAL::NEGATIVE) {
+      ++non_delaunay;
+      if (!ref.convex) ++non_delaunay_not_convex;
+    }
     if (!(got == ref)) {
       ++disagreements;
       BOOST_TEST_MESSAGE("disagreement on " << d << ": got " << got << ", reference " << ref);
@@ -523,6 +529,8 @@ BOOST_AUTO_TEST_CASE(adversarial_against_core_expr) {
   BOOST_TEST(fallbacks > 0u); // the exact stage was exercised
   BOOST_TEST(zeros > 0u);
   BOOST_TEST(exactly_flat > 0u);
+  BOOST_TEST(non_delaunay > 1000u);
+  BOOST_TEST(non_delaunay_not_convex == 0u);
   // why exactness matters: the acos angle-sum test gets some of these wrong
   BOOST_TEST(naive_mistakes > 0u);
   BOOST_TEST_MESSAGE("CORE::Expr reference: " << cases.size() << " diamonds (" << a.all.size()
@@ -538,7 +546,7 @@ BOOST_AUTO_TEST_CASE(random_against_rational_reference) {
   Rng rng(2026);
   const std::size_t n = 1000000;
   std::size_t disagreements = 0, convex = 0, valid = 0, zero = 0, negative = 0, swap_mismatch = 0,
-              reference_disagreements = 0;
+              reference_disagreements = 0, negative_not_convex = 0;
   for (std::size_t it = 0; it < n; ++it) {
     const Diamond d = random_diamond(rng);
     const Answer got = predicates_answer(d);
@@ -553,6 +561,7 @@ BOOST_AUTO_TEST_CASE(random_against_rational_reference) {
     if (IP::is_strictly_convex_diamond(s.l_ij, s.l_jk, s.l_ki, s.l_il, s.l_lj) != got.convex ||
         IP::delaunay_sign(s.l_ij, s.l_jk, s.l_ki, s.l_il, s.l_lj) != got.delaunay)
       ++swap_mismatch;
+    if (ref.delaunay == CGAL::NEGATIVE && !ref.convex) ++negative_not_convex; // see above
     valid += ref.valid_k && ref.valid_l;
     convex += ref.convex;
     zero += ref.valid_k && ref.valid_l && ref.delaunay == CGAL::ZERO;
@@ -561,6 +570,7 @@ BOOST_AUTO_TEST_CASE(random_against_rational_reference) {
   BOOST_TEST(disagreements == 0u);
   BOOST_TEST(swap_mismatch == 0u);
   BOOST_TEST(reference_disagreements == 0u);
+  BOOST_TEST(negative_not_convex == 0u);
   // the mix is a mix: both answers occur often
   BOOST_TEST(valid > n / 2);
   BOOST_TEST(convex > n / 5);

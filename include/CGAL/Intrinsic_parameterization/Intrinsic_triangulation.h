@@ -272,12 +272,16 @@ public:
   /// Same as `check_flip(d)`; when the status is `OK`, `new_length` receives
   /// `flipped_length(d)` (computed once, for `flip(d, new_length)`).
   Flip_status check_flip(const Diamond& d, double& new_length) const {
-    const Flip_status s = check_flip_before_length(d);
-    if (s != Flip_status::OK) return s;
-    const double n = flipped_length(d); // (only for a diamond that passed the tests above)
-    if (!flipped_triangles_are_valid(d, n)) return Flip_status::DEGENERATE_RESULT;
-    new_length = n;
-    return Flip_status::OK;
+    return check_flip_impl(d, new_length, true);
+  }
+  /// Same as `check_flip(d, new_length)` for the diamond of an edge that is
+  /// not locally Delaunay (precondition: `delaunay_sign() == CGAL::NEGATIVE`).
+  /// Such a diamond is strictly convex, so that test is skipped: with α, β
+  /// the angles opposite ij, the angles at i and j sum to 2π − (α + β) < π.
+  Flip_status check_flip_non_Delaunay(const Diamond& d, double& new_length) const {
+    CGAL_precondition(CGAL::Intrinsic_parameterization::delaunay_sign(
+                          d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj) == CGAL::NEGATIVE);
+    return check_flip_impl(d, new_length, false);
   }
   /// Whether both triangles of the flipped diamond, with the new length `n`,
   /// satisfy the strict triangle inequality (exactly).
@@ -383,10 +387,20 @@ public:
   vertex_descriptor vertex(std::size_t i) const { return vertex_descriptor(i); }
 
 private:
+  Flip_status check_flip_impl(const Diamond& d, double& new_length, bool test_convexity) const {
+    const Flip_status s = check_flip_before_length(d, test_convexity);
+    if (s != Flip_status::OK) return s;
+    const double n = flipped_length(d); // (only for a diamond that passed the tests above)
+    if (!flipped_triangles_are_valid(d, n)) return Flip_status::DEGENERATE_RESULT;
+    new_length = n;
+    return Flip_status::OK;
+  }
+
   // check_flip()'s tests that do not need the new length, in its order
-  Flip_status check_flip_before_length(const Diamond& d) const {
+  // (the convexity test only with `test_convexity`)
+  Flip_status check_flip_before_length(const Diamond& d, bool test_convexity = true) const {
     if (d.k == d.l) return Flip_status::SAME_OPPOSITE_VERTEX;
-    if (!is_strictly_convex_diamond(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj))
+    if (test_convexity && !is_strictly_convex_diamond(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj))
       return Flip_status::NOT_CONVEX;
     if (degree(d.i) <= (is_border(d.i) ? 2u : 3u) || degree(d.j) <= (is_border(d.j) ? 2u : 3u))
       return Flip_status::DEGREE_TOO_LOW;

@@ -97,7 +97,7 @@ Delaunay_flip_statistics make_planar_intrinsic_Delaunay(Intrinsic_triangulation<
       mark_left(e);
       const typename Tr::Diamond d = tr.diamond(e);
       double new_length = 0;
-      if (tr.check_flip(d, new_length) != Flip_status::OK) {
+      if (tr.check_flip_non_Delaunay(d, new_length) != Flip_status::OK) {
         blocked.push_back(e);
         continue;
       }
