@@ -146,7 +146,7 @@ struct Row {
 
 template <class Energy>
 Row bench_energy(const Energy& energy, const std::string& mesh_name, const Tr& base, int runs,
-                 double min_seconds) {
+                 double min_seconds, double min_flip_gain) {
   Row row;
   row.mesh = mesh_name;
   row.energy = Energy::name();
@@ -155,6 +155,10 @@ Row bench_energy(const Energy& energy, const std::string& mesh_name, const Tr& b
   IP::Parameterization_options pos, alt, alt_input;
   pos.set_flips(false);
   alt_input.set_initial_triangulation(IP::Initial_triangulation::Input);
+  if (min_flip_gain >= 0) {
+    alt.set_min_relative_flip_gain(min_flip_gain);
+    alt_input.set_min_relative_flip_gain(min_flip_gain);
+  }
   // at least `runs` runs, more (up to 50) while the baseline has run less than min_seconds
   double total = 0;
   for (int r = 0; r < runs || (total < min_seconds && r < 50); ++r) {
@@ -212,7 +216,7 @@ int main(int argc, char** argv) {
   std::string dir, energies_arg, csv_path, filter_arg, throughput_mesh;
   std::size_t max_faces = 0;
   int runs = 3, throughput_runs = 5;
-  double min_seconds = 0.2;
+  double min_seconds = 0.2, min_flip_gain = -1;
   std::size_t big_faces = 10000;
   po::options_description desc(
       "bench_alternation [DIR|FILE] [options]\n"
@@ -232,8 +236,10 @@ int main(int argc, char** argv) {
       "energies",
       po::value<std::string>(&energies_arg)->default_value("harmonic,conformal,arap,sd"),
       "comma-separated subset of harmonic,conformal,arap,sd")(
-      "filter", po::value<std::string>(&filter_arg),
-      "comma-separated substrings: only meshes whose name contains one")(
+      "min-flip-gain", po::value<double>(&min_flip_gain),
+      "Alternation_options::min_relative_flip_gain of the alternating runs (default: the "
+      "library's)")("filter", po::value<std::string>(&filter_arg),
+                    "comma-separated substrings: only meshes whose name contains one")(
       "csv", po::value<std::string>(&csv_path), "write one row per mesh and energy to this file")(
       "throughput-mesh", po::value<std::string>(&throughput_mesh),
       "mesh for the flip pass throughput (default: gpreg_max_partial.off in DIR or the corpus; "
@@ -317,13 +323,14 @@ int main(int argc, char** argv) {
     for (const std::string& e : energies) {
       Row row;
       if (e == "harmonic")
-        row = bench_energy(IP::Harmonic_energy(), f.name, base, runs, min_seconds);
+        row = bench_energy(IP::Harmonic_energy(), f.name, base, runs, min_seconds, min_flip_gain);
       else if (e == "conformal")
-        row = bench_energy(IP::Conformal_energy(), f.name, base, runs, min_seconds);
+        row = bench_energy(IP::Conformal_energy(), f.name, base, runs, min_seconds, min_flip_gain);
       else if (e == "arap")
-        row = bench_energy(IP::ARAP_energy(), f.name, base, runs, min_seconds);
+        row = bench_energy(IP::ARAP_energy(), f.name, base, runs, min_seconds, min_flip_gain);
       else
-        row = bench_energy(IP::Symmetric_Dirichlet_energy(), f.name, base, runs, min_seconds);
+        row = bench_energy(IP::Symmetric_Dirichlet_energy(), f.name, base, runs, min_seconds,
+                           min_flip_gain);
       std::cout << "done " << f.name << " " << e << ": rel E " << fmt(row.rel_energy(ALT), 6)
                 << ", rel t " << fmt(row.rel_time(ALT), 3) << " (" << fmt_ms(row.run[ALT].time())
                 << " ms)";

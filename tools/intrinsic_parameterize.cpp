@@ -78,6 +78,7 @@ struct Cli_options {
   long warm_flip_every = -1; // -1: the library's default
   double first_flip_decrease = IP::Alternation_options::automatic_first_flip_decrease;
   std::size_t max_outer = IP::Alternation_options().max_outer;
+  double min_flip_gain = IP::Alternation_options::automatic_min_relative_flip_gain;
   bool compare_baseline = false;
   int max_iterations = IP::Optimizer_options().max_iterations;
   double tolerance = IP::Optimizer_options().relative_energy_tolerance;
@@ -179,6 +180,11 @@ po::options_description visible_options() {
      "(0 = to convergence, the paper's Algorithm 1)")
     ("max-outer", po::value<std::string>()->value_name("N"),
      "cap on outer iterations (default: 100, or 100 + 1000/K with --flip-every K)")
+    ("min-flip-gain", po::value<std::string>()->value_name("G"),
+     "after a flip pass that lowers the energy by at most the fraction G of it, optimize the "
+     "positions to convergence once more and stop (0 = flip until a pass flips nothing, the "
+     "paper's Algorithm 1; default: 1e-5 for symmetric-dirichlet and arap, 0 for harmonic and "
+     "conformal)")
     ("compare-baseline",
      "also run the positions-only baseline on the input triangulation and report relative "
      "energy and time (the baseline runs before and after, and its faster run is compared)")
@@ -273,6 +279,8 @@ Cli_options parse_command_line(int argc, char** argv, bool& help) {
   if (vm.count("max-outer"))
     o.max_outer = static_cast<std::size_t>(
         parse_unsigned("max-outer", vm["max-outer"].as<std::string>(), 1, 1000000000ull));
+  if (vm.count("min-flip-gain"))
+    o.min_flip_gain = parse_nonnegative("min-flip-gain", vm["min-flip-gain"].as<std::string>());
   if (vm.count("max-iterations"))
     o.max_iterations = static_cast<int>(
         parse_unsigned("max-iterations", vm["max-iterations"].as<std::string>(), 1,
@@ -280,7 +288,8 @@ Cli_options parse_command_line(int argc, char** argv, bool& help) {
   if (vm.count("tolerance"))
     o.tolerance = parse_nonnegative("tolerance", vm["tolerance"].as<std::string>());
   if (!o.flips)
-    for (const char* name : {"order", "seed", "flip-every", "first-flip-decrease", "max-outer"})
+    for (const char* name :
+         {"order", "seed", "flip-every", "first-flip-decrease", "max-outer", "min-flip-gain"})
       if (vm.count(name)) o.ignored.push_back(std::string("--") + name);
   o.compare_baseline = vm.count("compare-baseline") > 0;
   o.allow_degenerate = vm.count("allow-degenerate") > 0;
@@ -317,6 +326,7 @@ IP::Parameterization_options make_options(const Cli_options& cli) {
   if (cli.warm_flip_every >= 0) o.set_warm_flip_every(static_cast<std::size_t>(cli.warm_flip_every));
   o.set_first_flip_decrease(cli.first_flip_decrease);
   o.set_max_outer_iterations(cli.max_outer);
+  o.set_min_relative_flip_gain(cli.min_flip_gain);
   o.optimizer.max_iterations = cli.max_iterations;
   o.optimizer.relative_energy_tolerance = cli.tolerance;
   o.validation.allow_degenerate_faces = cli.allow_degenerate;
@@ -410,6 +420,8 @@ std::string stats_json(const Run_context& ctx, const IP::Parameterization_option
                                                        opt.alternation, Energy::default_optimizer)
                                                  : 0.0);
   j.member("max_outer", IP::resolved_max_outer(opt.alternation, flip_every));
+  j.member("min_flip_gain",
+           IP::resolved_min_relative_flip_gain(opt.alternation, Energy::default_optimizer));
   j.member("max_iterations", opt.optimizer.max_iterations);
   j.member("tolerance", opt.optimizer.relative_energy_tolerance);
   j.member("allow_degenerate", cli.allow_degenerate);
@@ -426,6 +438,7 @@ std::string stats_json(const Run_context& ctx, const IP::Parameterization_option
   j.member("positions", res.position_iterations);
   j.member("outer", res.alternation.iterations.size());
   j.member("hit_max_outer", res.alternation.hit_max_outer);
+  j.member("stopped_by_flip_gain", res.alternation.stopped_by_flip_gain);
   j.end_object();
 
   j.key("flips").begin_object();
@@ -626,7 +639,10 @@ int run(Run_context& ctx) {
     if (opt.alternation.flips)
       os << " after " << res.alternation.iterations.size() << " outer iteration(s) with "
          << res.alternation.total_flips << " flip(s)"
-         << (res.alternation.hit_max_outer ? " (stopped by --max-outer)" : "");
+         << (res.alternation.hit_max_outer ? " (stopped by --max-outer)" : "")
+         << (res.alternation.stopped_by_flip_gain
+                 ? " (the last pass gained less than --min-flip-gain)"
+                 : "");
     else
       os << " with positions only";
     if (res.alternation.initial_delaunay.flips > 0)

@@ -170,6 +170,13 @@ def main():
         check(mono or key == "conformal", "raw energy non-increasing along the records")
     if not stats["options"]["flips"]:
         check(stats["flips"]["total"] == 0 and len(records) == 1, "--no-flips: no flip")
+    its = stats["iterations"]
+    if its.get("stopped_by_flip_gain"):
+        check(stats["options"]["min_flip_gain"] > 0, "stopped by a positive --min-flip-gain")
+        check(records[-1]["positions_converged"] and records[-1]["candidates"] == 0,
+              "stopped by the flip gain: the last record is a converged step without a pass")
+    elif stats["options"]["flips"] and not its["hit_max_outer"]:
+        check(records[-1]["flips"] == 0, "the last flip pass flipped nothing")
 
     if "baseline" in stats:
         b = stats["baseline"]

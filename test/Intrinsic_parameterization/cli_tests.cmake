@@ -98,6 +98,8 @@ ip_cli_expect(usage_bad_tolerance EXPECT 2 STDERR "--tolerance expects"
               ARGS ${_ip_cli_mesh} --output @OUT@ --tolerance nan)
 ip_cli_expect(usage_bad_first_flip_decrease EXPECT 2 STDERR "--first-flip-decrease expects"
               ARGS ${_ip_cli_mesh} --output @OUT@ --first-flip-decrease nan)
+ip_cli_expect(usage_bad_min_flip_gain EXPECT 2 STDERR "--min-flip-gain expects"
+              ARGS ${_ip_cli_mesh} --output @OUT@ --min-flip-gain -1)
 ip_cli_expect(usage_two_meshes EXPECT 2 STDERR "expected one input mesh"
               ARGS ${_ip_cli_mesh} ${_ip_cli_mesh} --output @OUT@)
 
@@ -174,6 +176,11 @@ ip_cli_check(symmetric-dirichlet_greedy NO_WORSE
              ARGS ${_ip_cli_mesh} --order greedy --compare-baseline --quiet)
 ip_cli_check(symmetric-dirichlet_random NO_WORSE
              ARGS ${_ip_cli_mesh} --order random --seed 7 --compare-baseline --quiet)
+ip_cli_check(arap_min_flip_gain_0 NO_WORSE
+             ARGS ${_ip_cli_mesh} --energy arap --min-flip-gain 0 --compare-baseline --quiet)
+# a gain large enough to stop this mesh's alternation before a pass without flips
+ip_cli_check(symmetric-dirichlet_min_flip_gain NO_WORSE
+             ARGS ${_ip_cli_mesh} --min-flip-gain 1e-4 --compare-baseline --quiet)
 ip_cli_check(arap_flip_every
              ARGS ${_ip_cli_mesh} --energy arap --flip-every 5 --max-outer 50 --quiet)
 ip_cli_check(symmetric-dirichlet_first_flip_decrease NO_WORSE

@@ -237,6 +237,49 @@ BOOST_AUTO_TEST_CASE(first_flip_decrease_delays_the_first_flips) {
   BOOST_TEST(std::abs(delayed.energy / early.energy - 1) < 1e-2);
 }
 
+// min_relative_flip_gain: the alternation flips until an outer iteration
+// whose position step and flip pass each gain at most that fraction of the
+// energy, then converges the positions once more and stops; no earlier outer
+// iteration met both conditions, and the records stay monotone.
+template <class Energy>
+void check_min_flip_gain(const std::string& name, double gain) {
+  const Mesh mesh = ip_test::load(ip_test::repo_mesh(name));
+  IP::Parameterization_options opt;
+  opt.set_min_relative_flip_gain(gain);
+  const auto r = run<Energy>(mesh, true, opt);
+  BOOST_TEST_REQUIRE(r.ok(), r.message);
+  check_records_monotone<Energy>(r, name + " min_relative_flip_gain");
+  ip_test::check_simple_planar(*r.triangulation);
+  if (Energy::is_barrier) BOOST_TEST(r.inverted_triangles == 0u);
+  const auto& it = r.alternation.iterations;
+  BOOST_TEST_REQUIRE(r.alternation.stopped_by_flip_gain, name << ": did not stop by the gain");
+  BOOST_TEST_REQUIRE(it.size() >= 3u);
+  // the last record is the converged re-optimization, without a flip pass
+  BOOST_TEST(it.back().positions_converged);
+  BOOST_TEST(it.back().flip_pass.candidates == 0u);
+  BOOST_TEST(r.energy == it.back().energy_after_positions);
+  for (std::size_t k = 1; k + 1 < it.size(); ++k) {
+    const double limit = gain * std::abs(it[k].energy_after_positions);
+    const bool small = it[k].flip_pass.flips > 0 &&
+                       it[k - 1].energy_after_flips - it[k].energy_after_positions <= limit &&
+                       -it[k].flip_pass.energy_change <= limit;
+    BOOST_TEST(small == (k + 2 == it.size()), name << " outer " << k << " of " << it.size());
+  }
+  // 0 turns the test off: the alternation runs to a pass without flips
+  opt.set_min_relative_flip_gain(0);
+  const auto full = run<Energy>(mesh, true, opt);
+  BOOST_TEST_REQUIRE(full.ok(), full.message);
+  BOOST_TEST(!full.alternation.stopped_by_flip_gain);
+  BOOST_TEST(full.alternation.iterations.back().flip_pass.flips == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(min_flip_gain_arap) {
+  check_min_flip_gain<IP::ARAP_energy>("optcuts_cat", 1e-5);
+}
+BOOST_AUTO_TEST_CASE(min_flip_gain_symmetric_dirichlet) {
+  check_min_flip_gain<IP::Symmetric_Dirichlet_energy>("optcuts_cat", 1e-4);
+}
+
 // Without flips, the interleaved schedule of the iterative energies does not
 // apply: the baseline is one position step to convergence.
 BOOST_AUTO_TEST_CASE(positions_only_is_one_converged_step) {

@@ -3,7 +3,9 @@
 //
 // Algorithm 1 of the paper: alternate between optimizing the UV positions on
 // the current intrinsic triangulation and a pass of admissible,
-// energy-decreasing intrinsic flips at fixed UVs, until a pass flips nothing.
+// energy-decreasing intrinsic flips at fixed UVs, until a pass flips nothing
+// (or, by default for the iterative optimizers, until an outer iteration
+// gains almost nothing; see `Alternation_options::min_relative_flip_gain`).
 // The position optimizer is a callable (see `Position_step_result`), so this
 // loop is the same for every energy; `parameterize()` binds the energy's
 // default optimizer.
@@ -21,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -76,6 +79,19 @@ struct Alternation_options {
   /// without this test a mesh whose flips each gain ~1e-14 would keep going
   /// until `max_outer`. Only applied between converged position steps.
   double relative_outer_tolerance = 1e-9;
+  /// After an outer iteration (not the first) whose position step and flip
+  /// pass each lowered the energy by at most this fraction of it, the
+  /// positions are optimized to convergence once more (without an iteration
+  /// budget) and the alternation stops there, without waiting for a pass
+  /// that flips nothing. 0: never (Algorithm 1 as written). The passes of
+  /// the tail each make a few flips and gain little, but each costs a new
+  /// factorization and the inner iterations that re-converge on the new
+  /// triangulation. Both gains are required: while the positions still move
+  /// (slowly converging meshes), flip passes of small gain keep enabling
+  /// larger ones.
+  /// `automatic_min_relative_flip_gain` (default):
+  /// `default_min_relative_flip_gain()` of the energy's optimizer.
+  double min_relative_flip_gain = automatic_min_relative_flip_gain;
   /// Cap on outer iterations (reported when hit); with an inner budget the
   /// cap also bounds the total inner iterations by `max_outer` × budget.
   /// 0 (default): 100 for Algorithm 1, 100 + 1000 / K when flipping every K
@@ -85,6 +101,7 @@ struct Alternation_options {
 
   static constexpr std::size_t automatic_flip_every = static_cast<std::size_t>(-1);
   static constexpr double automatic_first_flip_decrease = -1;
+  static constexpr double automatic_min_relative_flip_gain = -1;
 };
 
 /// The flip schedule `Alternation_options::automatic_flip_every` stands
@@ -140,6 +157,37 @@ inline double resolved_first_flip_decrease(const Alternation_options& options,
                                          : options.first_flip_decrease;
 }
 
+/// The `Alternation_options::min_relative_flip_gain` that
+/// `automatic_min_relative_flip_gain` stands for, by the optimizer of the
+/// energy: 1e-5 for the iterative optimizers (projected Newton, ARAP's
+/// local/global), 0 (Algorithm 1 as written) for the direct solvers, whose
+/// re-optimization is one solve. Measured over the 80 corpus meshes (ARAP,
+/// bench_alternation, in-process ratios to positions only): median
+/// relative time 1.96 with 0 and 1.46 with 1e-5; final energy 1.3e-8 higher
+/// on the median mesh, at most 3.8e-4 (tinyad_bunny_cut), above 1e-5 on 6.
+/// Stopping on the flip pass's gain alone (without the position step's) gave
+/// 1.34 but energies up to 3.3e-3 higher on slowly converging meshes, where
+/// passes of small gain are followed by larger ones. Symmetric Dirichlet
+/// (66 meshes up to 12.1k faces): 1.67 -> 1.65, energy at most 3e-4 higher
+/// (optcuts_lucy_f8000), unchanged on the median mesh.
+inline double default_min_relative_flip_gain(Optimizer_kind kind) {
+  switch (kind) {
+  case Optimizer_kind::Newton:
+  case Optimizer_kind::Local_global:
+    return 1e-5;
+  default:
+    return 0;
+  }
+}
+
+/// `options.min_relative_flip_gain`, with `automatic_min_relative_flip_gain`
+/// resolved for `kind`.
+inline double resolved_min_relative_flip_gain(const Alternation_options& options,
+                                              Optimizer_kind kind) {
+  return options.min_relative_flip_gain < 0 ? default_min_relative_flip_gain(kind)
+                                            : options.min_relative_flip_gain;
+}
+
 /// `options.flip_every`, with `automatic_flip_every` resolved for `kind`.
 inline std::size_t resolved_flip_every(const Alternation_options& options, Optimizer_kind kind) {
   return options.flip_every == Alternation_options::automatic_flip_every
@@ -176,6 +224,7 @@ struct Alternation_result {
   std::size_t total_flips = 0;
   bool hit_max_outer = false;
   bool stopped_by_outer_tolerance = false; ///< see `Alternation_options::relative_outer_tolerance`
+  bool stopped_by_flip_gain = false;       ///< see `Alternation_options::min_relative_flip_gain`
   double seconds = 0;
 };
 
@@ -208,19 +257,24 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
   const std::size_t max_outer = resolved_max_outer(options, flip_every);
   const double first_flip_decrease =
       resolved_first_flip_decrease(options, Energy::default_optimizer);
+  const double min_flip_gain = resolved_min_relative_flip_gain(options, Energy::default_optimizer);
   Alternation_result res;
   if (options.initial == Initial_triangulation::Delaunay) {
     const auto t = Clock::now();
     res.initial_delaunay = make_planar_intrinsic_Delaunay(tr);
     res.seconds_initial_delaunay = seconds_since(t);
   }
+  // set after a pass gaining at most `min_relative_flip_gain`: the next
+  // position step converges and ends the alternation
+  bool last_step = false;
   for (std::size_t outer = 0;; ++outer) {
     // with flips every K iterations, the first step runs until its
     // iterations' decreases fall to `first_flip_decrease`
-    const bool first_paused = outer == 0 && flip_every > 0 && first_flip_decrease > 0;
+    const bool first_paused = outer == 0 && flip_every > 0 && first_flip_decrease > 0 && !last_step;
     const std::size_t budget =
-        first_paused ? 0
-                     : (flip_every > 0 ? flip_every : (outer == 0 ? 0 : options.warm_flip_every));
+        first_paused || last_step
+            ? 0
+            : (flip_every > 0 ? flip_every : (outer == 0 ? 0 : options.warm_flip_every));
     Outer_iteration_record rec;
     auto t = Clock::now();
     const Position_step_result p =
@@ -236,6 +290,14 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
     rec.position_iterations = p.iterations;
     rec.positions_converged = p.converged;
     rec.energy_after_flips = p.energy;
+    const double position_gain = outer == 0 ? std::numeric_limits<double>::infinity()
+                                            : res.iterations.back().energy_after_flips - p.energy;
+    if (last_step) {
+      res.energy = p.energy;
+      res.iterations.push_back(rec);
+      res.stopped_by_flip_gain = true;
+      break;
+    }
     if (outer > 0 && p.converged && res.iterations.back().positions_converged &&
         res.iterations.back().energy_after_positions - p.energy <=
             options.relative_outer_tolerance * std::abs(p.energy)) {
@@ -266,6 +328,9 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
       }
       break;
     }
+    last_step = flipped && min_flip_gain > 0 &&
+                position_gain <= min_flip_gain * std::abs(p.energy) &&
+                -rec.flip_pass.energy_change <= min_flip_gain * std::abs(p.energy);
   }
   res.seconds = seconds_since(t_start);
   return res;

@@ -81,6 +81,10 @@ struct Parameterization_options {
     alternation.max_outer = n;
     return *this;
   }
+  Parameterization_options& set_min_relative_flip_gain(double g) {
+    alternation.min_relative_flip_gain = g;
+    return *this;
+  }
   Parameterization_options& set_shortcut(Quadratic_shortcut s) { shortcut = s; return *this; }
 };
 
