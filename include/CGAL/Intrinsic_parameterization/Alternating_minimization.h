@@ -104,88 +104,69 @@ struct Alternation_options {
   static constexpr double automatic_min_relative_flip_gain = -1;
 };
 
-/// The flip schedule `Alternation_options::automatic_flip_every` stands
-/// for, by the optimizer of the energy: flips every 3 projected Newton
-/// iterations and every 10 ARAP local/global iterations, Algorithm 1 as
-/// written (flips after convergence) for the direct solvers. Measured
-/// (bench_alternation, symmetric Dirichlet): flipping during the
-/// optimization lets it converge once to a triangulation at least as good
-/// as the one Algorithm 1 reaches after several re-convergences (on
-/// optcuts_bunny_f10000: 26 Newton iterations instead of 86 for Algorithm 1
-/// and 42 for positions only, relative energy 0.98951 instead of 0.98974).
-/// K = 1 keeps the Newton iteration count of the positions-only solve on
-/// most meshes but, over the 67 corpus meshes up to 12k faces, ends worse
-/// than K = 3 on 16 and better on 31 (mean relative energy 0.99073 for
-/// both). ARAP iterations are cheap next to a flip pass, hence the larger K.
+/// What the `automatic_...` values of `Alternation_options` stand for, by
+/// the optimizer of the energy (see `schedule_defaults()`).
+struct Schedule_defaults {
+  /// `flip_every`: every 3 projected Newton iterations and every 10 ARAP
+  /// local/global iterations, Algorithm 1 as written (flips after
+  /// convergence) for the direct solvers. Measured (bench_alternation,
+  /// symmetric Dirichlet): flipping during the optimization lets it converge
+  /// once to a triangulation at least as good as the one Algorithm 1 reaches
+  /// after several re-convergences (on optcuts_bunny_f10000: 26 Newton
+  /// iterations instead of 86 for Algorithm 1 and 42 for positions only,
+  /// relative energy 0.98951 instead of 0.98974). K = 1 keeps the Newton
+  /// iteration count of the positions-only solve on most meshes but, over
+  /// the 67 corpus meshes up to 12k faces, ends worse than K = 3 on 16 and
+  /// better on 31 (mean relative energy 0.99073 for both). ARAP iterations
+  /// are cheap next to a flip pass, hence the larger K.
+  std::size_t flip_every;
+  /// `first_flip_decrease`: 1e-4 for ARAP (which starts from the conformal
+  /// map, already close; over the corpus its relative energy got better on
+  /// 37 meshes and worse on 18, time about the same), 0 for projected
+  /// Newton: from Tutte's embedding the first iterations lower the energy by
+  /// 30-60% each and a flip pass there makes ~1600 flips on a 10k-face mesh,
+  /// but those early flips lead to better minima. Measured over the 67
+  /// corpus meshes up to 12k faces (symmetric Dirichlet, CPU time ratio to
+  /// positions only, median): 0.1 with K = 1 gives 1.28 instead of 1.39 for
+  /// the default, but a mean relative energy of 0.99153 instead of 0.99072
+  /// (0.9625 instead of 0.9491 on instyx_bunny).
+  double first_flip_decrease;
+  /// `min_relative_flip_gain`: 1e-5 for the iterative optimizers, 0
+  /// (Algorithm 1 as written) for the direct solvers, whose re-optimization
+  /// is one solve. Measured over the 80 corpus meshes (ARAP,
+  /// bench_alternation, in-process ratios to positions only): median
+  /// relative time 1.96 with 0 and 1.46 with 1e-5; final energy 1.3e-8
+  /// higher on the median mesh, at most 3.8e-4 (tinyad_bunny_cut), above
+  /// 1e-5 on 6. Stopping on the flip pass's gain alone (without the position
+  /// step's) gave 1.34 but energies up to 3.3e-3 higher on slowly converging
+  /// meshes, where passes of small gain are followed by larger ones.
+  /// Symmetric Dirichlet (66 meshes up to 12.1k faces): 1.67 -> 1.65,
+  /// energy at most 3e-4 higher (optcuts_lucy_f8000), unchanged on the
+  /// median mesh.
+  double min_relative_flip_gain;
+};
+
+/// The defaults of the flip schedule for an energy whose optimizer is `kind`.
+inline Schedule_defaults schedule_defaults(Optimizer_kind kind) {
+  switch (kind) {
+  case Optimizer_kind::Newton:
+    return {3, 0, 1e-5};
+  case Optimizer_kind::Local_global:
+    return {10, 1e-4, 1e-5};
+  default:
+    return {0, 0, 0};
+  }
+}
+
+/// `schedule_defaults(kind)`'s members, one by one.
 inline std::size_t default_flip_every(Optimizer_kind kind) {
-  switch (kind) {
-  case Optimizer_kind::Newton:
-    return 3;
-  case Optimizer_kind::Local_global:
-    return 10;
-  default:
-    return 0;
-  }
+  return schedule_defaults(kind).flip_every;
 }
-
-/// The `Alternation_options::first_flip_decrease` that
-/// `automatic_first_flip_decrease` stands for, by the optimizer of the
-/// energy: 1e-4 for ARAP (which starts from the conformal map, already
-/// close; over the corpus its relative energy got better on 37 meshes and
-/// worse on 18, time about the same), 0 for projected Newton: from Tutte's
-/// embedding the first iterations lower the energy by 30-60% each and a
-/// flip pass there makes ~1600 flips on a 10k-face mesh, but those early
-/// flips lead to better minima. Measured over the 67 corpus meshes up to
-/// 12k faces (symmetric Dirichlet, CPU time ratio to positions only,
-/// median): 0.1 with K = 1 gives 1.28 instead of 1.39 for the default, but
-/// a mean relative energy of 0.99153 instead of 0.99072 (0.9625 instead of
-/// 0.9491 on instyx_bunny).
 inline double default_first_flip_decrease(Optimizer_kind kind) {
-  switch (kind) {
-  case Optimizer_kind::Local_global:
-    return 1e-4;
-  default:
-    return 0;
-  }
+  return schedule_defaults(kind).first_flip_decrease;
 }
-
-/// `options.first_flip_decrease`, with `automatic_first_flip_decrease`
-/// resolved for `kind`.
-inline double resolved_first_flip_decrease(const Alternation_options& options,
-                                           Optimizer_kind kind) {
-  return options.first_flip_decrease < 0 ? default_first_flip_decrease(kind)
-                                         : options.first_flip_decrease;
-}
-
-/// The `Alternation_options::min_relative_flip_gain` that
-/// `automatic_min_relative_flip_gain` stands for, by the optimizer of the
-/// energy: 1e-5 for the iterative optimizers (projected Newton, ARAP's
-/// local/global), 0 (Algorithm 1 as written) for the direct solvers, whose
-/// re-optimization is one solve. Measured over the 80 corpus meshes (ARAP,
-/// bench_alternation, in-process ratios to positions only): median
-/// relative time 1.96 with 0 and 1.46 with 1e-5; final energy 1.3e-8 higher
-/// on the median mesh, at most 3.8e-4 (tinyad_bunny_cut), above 1e-5 on 6.
-/// Stopping on the flip pass's gain alone (without the position step's) gave
-/// 1.34 but energies up to 3.3e-3 higher on slowly converging meshes, where
-/// passes of small gain are followed by larger ones. Symmetric Dirichlet
-/// (66 meshes up to 12.1k faces): 1.67 -> 1.65, energy at most 3e-4 higher
-/// (optcuts_lucy_f8000), unchanged on the median mesh.
 inline double default_min_relative_flip_gain(Optimizer_kind kind) {
-  switch (kind) {
-  case Optimizer_kind::Newton:
-  case Optimizer_kind::Local_global:
-    return 1e-5;
-  default:
-    return 0;
-  }
-}
-
-/// `options.min_relative_flip_gain`, with `automatic_min_relative_flip_gain`
-/// resolved for `kind`.
-inline double resolved_min_relative_flip_gain(const Alternation_options& options,
-                                              Optimizer_kind kind) {
-  return options.min_relative_flip_gain < 0 ? default_min_relative_flip_gain(kind)
-                                            : options.min_relative_flip_gain;
+  return schedule_defaults(kind).min_relative_flip_gain;
 }
 
 /// `options.flip_every`, with `automatic_flip_every` resolved for `kind`.
@@ -193,6 +174,20 @@ inline std::size_t resolved_flip_every(const Alternation_options& options, Optim
   return options.flip_every == Alternation_options::automatic_flip_every
              ? default_flip_every(kind)
              : options.flip_every;
+}
+/// `options.first_flip_decrease`, with `automatic_first_flip_decrease`
+/// (any negative value) resolved for `kind`.
+inline double resolved_first_flip_decrease(const Alternation_options& options,
+                                           Optimizer_kind kind) {
+  return options.first_flip_decrease < 0 ? default_first_flip_decrease(kind)
+                                         : options.first_flip_decrease;
+}
+/// `options.min_relative_flip_gain`, with `automatic_min_relative_flip_gain`
+/// (any negative value) resolved for `kind`.
+inline double resolved_min_relative_flip_gain(const Alternation_options& options,
+                                              Optimizer_kind kind) {
+  return options.min_relative_flip_gain < 0 ? default_min_relative_flip_gain(kind)
+                                            : options.min_relative_flip_gain;
 }
 
 /// `options.max_outer`, with 0 resolved for the flip schedule `flip_every`.
