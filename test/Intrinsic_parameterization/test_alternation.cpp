@@ -257,7 +257,7 @@ void check_min_flip_gain(const std::string& name, double gain) {
   // the last record is the converged re-optimization, without a flip pass
   BOOST_TEST(it.back().positions_converged);
   BOOST_TEST(it.back().flip_pass.candidates == 0u);
-  BOOST_TEST(r.energy == it.back().energy_after_positions);
+  BOOST_TEST(r.alternation.energy == it.back().energy_after_positions);
   for (std::size_t k = 1; k + 1 < it.size(); ++k) {
     const double limit = gain * std::abs(it[k].energy_after_positions);
     const bool small = it[k].flip_pass.flips > 0 &&
@@ -278,6 +278,32 @@ BOOST_AUTO_TEST_CASE(min_flip_gain_arap) {
 }
 BOOST_AUTO_TEST_CASE(min_flip_gain_symmetric_dirichlet) {
   check_min_flip_gain<IP::Symmetric_Dirichlet_energy>("optcuts_cat", 1e-4);
+}
+
+// max_outer: the cap stops the flipping, and one last recorded position step
+// (no pass) converges on the returned triangulation; the iteration count of
+// the result covers every record.
+BOOST_AUTO_TEST_CASE(max_outer_ends_with_a_recorded_position_step) {
+  const Mesh mesh = ip_test::load(ip_test::repo_mesh("optcuts_cat"));
+  for (std::size_t cap : {1u, 2u}) {
+    IP::Parameterization_options opt;
+    opt.set_max_outer_iterations(cap).set_min_relative_flip_gain(0);
+    const auto r = run<IP::ARAP_energy>(mesh, true, opt);
+    BOOST_TEST_REQUIRE(r.ok(), r.message);
+    check_records_monotone<IP::ARAP_energy>(r, "max_outer");
+    const auto& it = r.alternation.iterations;
+    BOOST_TEST(r.alternation.hit_max_outer);
+    BOOST_TEST(!r.alternation.stopped_by_flip_gain);
+    BOOST_TEST_REQUIRE(it.size() == cap + 1);
+    BOOST_TEST(it[cap - 1].flip_pass.flips > 0u);
+    BOOST_TEST(it.back().flip_pass.candidates == 0u);
+    BOOST_TEST(it.back().positions_converged);
+    BOOST_TEST(r.alternation.energy == it.back().energy_after_positions);
+    std::size_t iterations = 0;
+    for (const auto& rec : it)
+      iterations += rec.position_iterations;
+    BOOST_TEST(r.position_iterations == iterations);
+  }
 }
 
 // Without flips, the interleaved schedule of the iterative energies does not

@@ -197,7 +197,10 @@ inline std::size_t resolved_max_outer(const Alternation_options& options,
   return flip_every > 0 ? 100 + 1000 / flip_every : 100;
 }
 
-/// One outer iteration: a position step followed by a flip pass.
+/// One outer iteration: a position step followed by a flip pass. The last
+/// record of a run stopped by `Alternation_options::max_outer` or
+/// `Alternation_options::min_relative_flip_gain` is a position step alone,
+/// without an iteration budget (its `flip_pass` is empty).
 struct Outer_iteration_record {
   double energy_after_positions = 0; ///< raw energy
   double energy_after_flips = 0;     ///< raw energy
@@ -235,7 +238,8 @@ struct Alternation_result {
 /// `Position_step_result`.
 /// Energy is non-increasing along the records when the position step never
 /// increases it. When `max_outer` stops the loop right after a flip pass,
-/// one last position step makes the UVs optimal for the returned triangulation.
+/// one last position step (recorded) makes the UVs optimal for the returned
+/// triangulation.
 template <class GeomTraits, class Energy, class PositionStep>
 Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>& tr,
                                             std::vector<Eigen::Vector2d>& uv,
@@ -290,7 +294,7 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
     if (last_step) {
       res.energy = p.energy;
       res.iterations.push_back(rec);
-      res.stopped_by_flip_gain = true;
+      res.stopped_by_flip_gain = !res.hit_max_outer;
       break;
     }
     if (outer > 0 && p.converged && res.iterations.back().positions_converged &&
@@ -317,11 +321,9 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
     if (!flipped && (p.converged || p.hit_cap || (budget == 0 && !first_paused))) break;
     if (outer + 1 >= max_outer) {
       res.hit_max_outer = true;
-      if (flipped) {
-        const Position_step_result last = position_step(tr, uv, std::size_t(0), 0.0);
-        if (last.ok) res.energy = last.energy;
-      }
-      break;
+      if (!flipped) break;
+      last_step = true; // the UVs become optimal for the returned triangulation
+      continue;
     }
     last_step = flipped && min_flip_gain > 0 &&
                 position_gain <= min_flip_gain * std::abs(p.energy) &&
