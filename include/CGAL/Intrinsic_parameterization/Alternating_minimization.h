@@ -263,8 +263,9 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
     res.initial_delaunay = make_planar_intrinsic_Delaunay(tr);
     res.seconds_initial_delaunay = seconds_since(t);
   }
-  // set after a pass gaining at most `min_relative_flip_gain`: the next
-  // position step converges and ends the alternation
+  // set by `max_outer` after a pass with flips, or after an outer iteration
+  // gaining at most `min_relative_flip_gain`: the next position step runs
+  // without a budget and ends the alternation
   bool last_step = false;
   for (std::size_t outer = 0;; ++outer) {
     // with flips every K iterations, the first step runs until its
