@@ -726,11 +726,11 @@ class Common_subdivision_builder {
     // first face (u, a, b): the arc leaves through a->b at `slot` from a (cut(a) + t
     // for arc t of the fan)
     halfedge_descriptor x = m_m.next(h);
-    const double l0 = m_tr.length(h), l1 = m_tr.length(x), l2 = m_tr.length(m_m.prev(h));
-    if (!is_valid_triangle(l0, l1, l2)) return invalid_triangle(h);
+    const std::array<double, 3> l0 = m_tr.face_lengths(h);
+    if (!is_valid_triangle(l0[0], l0[1], l0[2])) return invalid_triangle(h);
     const Sub_v2 U{0, 0};
-    const Sub_v2 A{l0, 0};
-    const Sub_v2 B0 = sub_unit_apex(l0, l1, l2);
+    const Sub_v2 A{l0[0], 0};
+    const Sub_v2 B0 = sub_unit_apex(l0[0], l0[1], l0[2]);
     const Sub_v2 B{B0.x * A.x, B0.y * A.x};
     Sub_v2 xs = A, xt = B;
     int px = slot;
@@ -763,16 +763,15 @@ class Common_subdivision_builder {
       const Sub_v2 gs = xt, gt = xs;
       // apex of face(g) from the unfolded source and target of g (gt - gs has the
       // intrinsic length of g up to rounding)
-      // (prev(g), not next(next(g)): read with next(g), not after it)
-      const halfedge_descriptor gn = m_m.next(g), gp = m_m.prev(g);
-      const double l0 = m_tr.length(g), l1 = m_tr.length(gn), l2 = m_tr.length(gp);
-      if (!is_valid_triangle(l0, l1, l2)) return invalid_triangle(g);
-      const Sub_v2 L = sub_unit_apex(l0, l1, l2);
+      const std::array<double, 3> l = m_tr.face_lengths(g);
+      if (!is_valid_triangle(l[0], l[1], l[2])) return invalid_triangle(g);
+      const Sub_v2 L = sub_unit_apex(l[0], l[1], l[2]);
       const Sub_v2 d = gt - gs;
       const Sub_v2 C{gs.x + L.x * d.x - L.y * d.y, gs.y + L.x * d.y + L.y * d.x};
       if (!std::isfinite(static_cast<double>(C.x)) || !std::isfinite(static_cast<double>(C.y)))
         return error("intrinsic face " + std::to_string(m_m.face(g).idx()) +
                      " could not be laid out while tracing input edge " + std::to_string(in_edge));
+      const halfedge_descriptor gn = m_m.next(g), gp = m_m.prev(g);
       Corner_counts cc;
       if (!internal::corner_counts(nx, m_nc.n(gn), m_nc.n(gp), cc))
         return face_error(m_m.face(g).idx(), ": crossing numbers of no arc system");

@@ -160,8 +160,8 @@ public:
 
   /// Lengths (|h|, |next(h)|, |next(next(h))|) of the face of `h`.
   std::array<double, 3> face_lengths(halfedge_descriptor h) const {
-    const halfedge_descriptor n = m_mesh.next(h);
-    return {length(h), length(n), length(m_mesh.next(n))};
+    // (prev(h) is next(next(h)) in a triangle; read beside next(h), not after it)
+    return {length(h), length(m_mesh.next(h)), length(m_mesh.prev(h))};
   }
 
   /// Planar layout of `face(h)` with `source(h)` at the origin and `target(h)`
