@@ -217,9 +217,10 @@ public:
     CGAL_precondition(!m_mesh.is_border(e));
     Diamond d;
     d.h = m_mesh.halfedge(e);
-    const halfedge_descriptor n = m_mesh.next(d.h), nn = m_mesh.next(n);
-    const halfedge_descriptor o = m_mesh.opposite(d.h), on = m_mesh.next(o),
-                              onn = m_mesh.next(on);
+    // prev() instead of next(next()): the same halfedge in a triangle, read
+    // beside next() rather than after it (a shorter chain of dependent loads)
+    const halfedge_descriptor n = m_mesh.next(d.h), nn = m_mesh.prev(d.h);
+    const halfedge_descriptor o = m_mesh.opposite(d.h), on = m_mesh.next(o), onn = m_mesh.prev(o);
     d.i = m_mesh.source(d.h);
     d.j = m_mesh.target(d.h);
     d.k = m_mesh.target(n);
