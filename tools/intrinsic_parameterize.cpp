@@ -578,7 +578,10 @@ int run(Run_context& ctx) {
   const std::string stats_path = IP::IO::internal::join_path(cli.output_dir, "stats.json");
   std::string error;
   if (res.code == IP::Error_code::OPTIMIZER_FAILED || !res.triangulation) {
-    std::cerr << "error: " << Energy::name() << " optimization failed: " << res.message << "\n";
+    if (res.code == IP::Error_code::INVALID_OPTION)
+      std::cerr << "error: invalid option: " << res.message << "\n";
+    else
+      std::cerr << "error: " << Energy::name() << " optimization failed: " << res.message << "\n";
     ctx.seconds.total = seconds_since(ctx.start);
     if (!IP::IO::internal::write_text_file(stats_path,
                     stats_json<Energy>(ctx, opt, res, cli.compare_baseline ? &baseline : nullptr,

@@ -19,8 +19,11 @@
 #include "test_support.h"
 
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace IP = CGAL::Intrinsic_parameterization;
@@ -304,6 +307,75 @@ BOOST_AUTO_TEST_CASE(max_outer_ends_with_a_recorded_position_step) {
       iterations += rec.position_iterations;
     BOOST_TEST(r.position_iterations == iterations);
   }
+}
+
+// Options out of range are refused before anything runs: parameterize()
+// (both overloads) with Error_code::INVALID_OPTION naming the field, the
+// alternation with ok == false, a flip pass with its error and no flip.
+// Without the check a negative tau accepted energy-increasing flips and NaN
+// thresholds silently disabled their stopping rules.
+BOOST_AUTO_TEST_CASE(out_of_range_alternation_options_are_refused) {
+  const Mesh mesh = ip_test::load(ip_test::repo_mesh("optcuts_cat"));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  BOOST_TEST(IP::parameterization_options_error(IP::Parameterization_options()).empty());
+  typedef std::function<void(IP::Parameterization_options&)> Change;
+  const std::vector<std::pair<std::string, Change>> bad = {
+      {"Alternation_options::flip: Flip_pass_options::tau",
+       [](IP::Parameterization_options& o) { o.alternation.flip.tau = -1e-12; }},
+      {"Alternation_options::flip: Flip_pass_options::tau",
+       [&](IP::Parameterization_options& o) { o.alternation.flip.tau = nan; }},
+      {"Alternation_options::first_flip_decrease",
+       [&](IP::Parameterization_options& o) { o.alternation.first_flip_decrease = nan; }},
+      {"Alternation_options::relative_outer_tolerance",
+       [&](IP::Parameterization_options& o) { o.alternation.relative_outer_tolerance = nan; }},
+      {"Alternation_options::relative_outer_tolerance",
+       [](IP::Parameterization_options& o) { o.alternation.relative_outer_tolerance = -1; }},
+      {"Alternation_options::min_relative_flip_gain",
+       [&](IP::Parameterization_options& o) { o.alternation.min_relative_flip_gain = nan; }},
+      {"Optimizer_options::circle_radius",
+       [](IP::Parameterization_options& o) { o.optimizer.circle_radius = 0; }}};
+  for (const auto& [field, change] : bad) {
+    IP::Parameterization_options opt;
+    change(opt);
+    BOOST_TEST_CONTEXT(field) {
+      const std::string message = IP::parameterization_options_error(opt);
+      BOOST_TEST(message.find(field + " must be") == 0u, message);
+      const auto r = run<IP::ARAP_energy>(mesh, true, opt);
+      BOOST_TEST(r.code == IP::Error_code::INVALID_OPTION);
+      BOOST_TEST(r.message == message);
+      Tr tr(mesh);
+      const auto r2 = IP::parameterize(tr, IP::Harmonic_energy(), IP::UV_map(), opt);
+      BOOST_TEST(r2.code == IP::Error_code::INVALID_OPTION);
+      BOOST_TEST(r2.alternation.iterations.empty());
+      BOOST_TEST(r2.uv.empty());
+    }
+  }
+  // the alternation and the flip pass on their own
+  Tr tr(mesh);
+  IP::UV_map uv;
+  BOOST_TEST_REQUIRE(IP::optimize_positions(IP::ARAP_energy(), tr, uv).ok());
+  IP::Alternation_options alt;
+  alt.flip.tau = -1;
+  int steps = 0;
+  const IP::Alternation_result a = IP::alternating_minimization(
+      tr, uv, IP::ARAP_energy(),
+      [&](Tr&, IP::UV_map&, std::size_t, double) {
+        ++steps;
+        return IP::Position_step_result();
+      },
+      alt);
+  BOOST_TEST(!a.ok);
+  BOOST_TEST(a.message.find("Flip_pass_options::tau must be finite and >= 0 (got -1)") !=
+                 std::string::npos,
+             a.message);
+  BOOST_TEST(steps == 0);
+  const IP::Flip_pass_statistics st = IP::flip_pass(tr, uv, IP::ARAP_energy(), alt.flip);
+  BOOST_TEST(!st.error.empty());
+  BOOST_TEST(st.flips == 0u);
+  BOOST_TEST(st.candidates == 0u);
+  alt.flip.tau = 0; // the end of the range is valid
+  BOOST_TEST(IP::alternation_options_error(alt).empty());
+  BOOST_TEST(IP::flip_pass(tr, uv, IP::ARAP_energy(), alt.flip).error.empty());
 }
 
 // Without flips, the interleaved schedule of the iterative energies does not

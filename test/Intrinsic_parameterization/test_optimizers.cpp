@@ -31,6 +31,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -807,6 +808,74 @@ BOOST_AUTO_TEST_CASE(bad_input_reports_errors) {
     BOOST_TEST(r.status == IP::Optimizer_status::INVALID_TRIANGULATION);
     BOOST_TEST(r.message.find("vertex 58") != std::string::npos);
   }
+}
+
+// Options out of range are refused by every optimizer, naming the field and
+// its value, before anything runs; the boundary values of each range work.
+BOOST_AUTO_TEST_CASE(out_of_range_options_are_refused) {
+  const Tr tr(load(repo_path("instyx_hemisphere_small")));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  BOOST_TEST(IP::optimizer_options_error(IP::Optimizer_options()).empty());
+  typedef std::function<void(IP::Optimizer_options&)> Change;
+  const std::vector<std::pair<std::string, Change>> bad = {
+      {"max_iterations", [](IP::Optimizer_options& o) { o.max_iterations = -1; }},
+      {"relative_energy_tolerance",
+       [&](IP::Optimizer_options& o) { o.relative_energy_tolerance = nan; }},
+      {"relative_energy_tolerance",
+       [](IP::Optimizer_options& o) { o.relative_energy_tolerance = -1e-9; }},
+      {"pause_relative_decrease",
+       [&](IP::Optimizer_options& o) { o.pause_relative_decrease = nan; }},
+      {"gradient_tolerance", [&](IP::Optimizer_options& o) { o.gradient_tolerance = inf; }},
+      {"circle_center", [&](IP::Optimizer_options& o) { o.circle_center.y() = nan; }},
+      {"circle_radius", [](IP::Optimizer_options& o) { o.circle_radius = 0; }},
+      {"circle_radius", [](IP::Optimizer_options& o) { o.circle_radius = -0.5; }},
+      {"tutte_min_boundary_spacing",
+       [&](IP::Optimizer_options& o) { o.tutte_min_boundary_spacing = nan; }},
+      {"max_step_fraction", [](IP::Optimizer_options& o) { o.max_step_fraction = 0; }},
+      {"max_step_fraction", [](IP::Optimizer_options& o) { o.max_step_fraction = 1.5; }},
+      {"armijo_constant", [](IP::Optimizer_options& o) { o.armijo_constant = 1; }},
+      {"armijo_constant", [&](IP::Optimizer_options& o) { o.armijo_constant = nan; }},
+      {"newton_regularization", [](IP::Optimizer_options& o) { o.newton_regularization = -1; }},
+      {"arap_anderson_depth", [](IP::Optimizer_options& o) { o.arap_anderson_depth = -1; }}};
+  for (const auto& [field, change] : bad) {
+    IP::Optimizer_options o;
+    change(o);
+    BOOST_TEST_CONTEXT(field) {
+      const std::string message = IP::optimizer_options_error(o);
+      BOOST_TEST(message.find("Optimizer_options::" + field + " must be") != std::string::npos,
+                 message);
+      BOOST_TEST(message.find("(got ") != std::string::npos, message);
+      std::vector<IP::Optimizer_result> results;
+      IP::UV_map uv;
+      results.push_back(IP::harmonic_map(tr, uv, o));
+      results.push_back(IP::conformal_map(tr, uv, o));
+      results.push_back(IP::tutte_embedding(tr, uv, o));
+      uv.clear();
+      results.push_back(IP::minimize_symmetric_dirichlet(tr, uv, o));
+      uv.clear();
+      results.push_back(IP::arap_local_global(tr, uv, o));
+      for (const IP::Optimizer_result& r : results) {
+        BOOST_TEST(r.status == IP::Optimizer_status::INVALID_OPTION);
+        BOOST_TEST(r.message == message);
+        BOOST_TEST(r.iterations == 0);
+      }
+    }
+  }
+  // the ends of the ranges are valid
+  IP::Optimizer_options edge;
+  edge.max_iterations = 0;
+  edge.relative_energy_tolerance = 0;
+  edge.max_step_fraction = 1;
+  edge.armijo_constant = 0;
+  edge.newton_regularization = 0;
+  edge.arap_anderson_depth = 0;
+  edge.tutte_min_boundary_spacing = 0;
+  BOOST_TEST(IP::optimizer_options_error(edge).empty());
+  IP::UV_map uv;
+  BOOST_TEST(IP::minimize_symmetric_dirichlet(tr, uv, edge.set_max_iterations(5)).ok());
+  uv.clear();
+  BOOST_TEST(IP::arap_local_global(tr, uv, edge).ok());
 }
 
 BOOST_AUTO_TEST_CASE(zero_area_triangles_are_handled) {

@@ -190,6 +190,26 @@ inline double resolved_min_relative_flip_gain(const Alternation_options& options
                                             : options.min_relative_flip_gain;
 }
 
+/// The first field of `o` (or of `o.flip`) out of range, named with its
+/// value, or an empty string. NaN is refused everywhere (a NaN threshold
+/// would silently disable its stopping rule); the `automatic_...` values and
+/// any negative value of the fields that take them stay valid.
+inline std::string alternation_options_error(const Alternation_options& o) {
+  using internal::option_error;
+  const std::string flip = flip_pass_options_error(o.flip);
+  if (!flip.empty()) return "Alternation_options::flip: " + flip;
+  if (std::isnan(o.first_flip_decrease))
+    return option_error("Alternation_options::first_flip_decrease", "a number",
+                        o.first_flip_decrease);
+  if (!(o.relative_outer_tolerance >= 0))
+    return option_error("Alternation_options::relative_outer_tolerance", ">= 0",
+                        o.relative_outer_tolerance);
+  if (std::isnan(o.min_relative_flip_gain))
+    return option_error("Alternation_options::min_relative_flip_gain", "a number",
+                        o.min_relative_flip_gain);
+  return std::string();
+}
+
 /// `options.max_outer`, with 0 resolved for the flip schedule `flip_every`.
 inline std::size_t resolved_max_outer(const Alternation_options& options,
                                       std::size_t flip_every) {
@@ -227,7 +247,9 @@ struct Alternation_result {
 };
 
 /// Runs Algorithm 1 on `tr` (modified in place) and `uv` (indexed by vertex
-/// index; the starting UVs, updated in place).
+/// index; the starting UVs, updated in place). Options out of range
+/// (`alternation_options_error()`) give `ok == false` with that message,
+/// and nothing is done.
 ///
 /// `position_step(tr, uv, max_iterations, pause_decrease)` must optimize
 /// `uv` on the current `tr` (warm-started from `uv`), running at most
@@ -258,6 +280,11 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
       resolved_first_flip_decrease(options, Energy::default_optimizer);
   const double min_flip_gain = resolved_min_relative_flip_gain(options, Energy::default_optimizer);
   Alternation_result res;
+  res.message = alternation_options_error(options);
+  if (!res.message.empty()) {
+    res.ok = false;
+    return res;
+  }
   if (options.initial == Initial_triangulation::Delaunay) {
     const auto t = Clock::now();
     res.initial_delaunay = make_planar_intrinsic_Delaunay(tr);

@@ -306,6 +306,7 @@ class Intrinsic_parameterizer_3 {
     m_last->has_result = true;
     if (res.uv.size() != tr.number_of_vertices())
       return fail(res.code == Error_code::OPTIMIZER_FAILED ? SMP::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM
+                  : res.code == Error_code::INVALID_OPTION ? SMP::ERROR_WRONG_PARAMETER
                                                            : SMP::ERROR_NO_TOPOLOGICAL_DISC,
                   res.message);
 

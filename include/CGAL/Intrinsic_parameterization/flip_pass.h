@@ -15,6 +15,7 @@
 
 #include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_parameterization/energies/triangle_energy.h>
+#include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_options.h>
 #include <CGAL/Intrinsic_parameterization/predicates.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -28,6 +29,7 @@
 #include <cstddef>
 #include <limits>
 #include <random>
+#include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -95,7 +97,19 @@ struct Flip_pass_statistics {
   bool hit_flip_limit = false;
   double seconds = 0;
   std::vector<Flip_record> records;
+  /// Non-empty when the options were out of range (`flip_pass_options_error()`):
+  /// nothing was evaluated or flipped.
+  std::string error;
 };
+
+/// The first field of `o` out of range, named with its value, or an empty
+/// string. A negative `tau` would accept energy-increasing flips and a NaN
+/// one would accept none while reporting every candidate as "no decrease".
+inline std::string flip_pass_options_error(const Flip_pass_options& o) {
+  if (!internal::finite_at_least(o.tau, 0))
+    return internal::option_error("Flip_pass_options::tau", "finite and >= 0", o.tau);
+  return std::string();
+}
 
 namespace internal {
 
@@ -211,6 +225,8 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
   const auto t0 = std::chrono::steady_clock::now();
   const auto& m = tr.mesh();
   Flip_pass_statistics st;
+  st.error = flip_pass_options_error(options);
+  if (!st.error.empty()) return st;
   const std::size_t max_flips = options.max_flips ? options.max_flips : 20 * m.number_of_edges();
 
   // Face energy cache (energy and magnitude per face, from the face's own

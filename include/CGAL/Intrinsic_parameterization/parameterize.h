@@ -23,6 +23,7 @@
 
 #include <chrono>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <type_traits>
 
@@ -34,13 +35,20 @@ enum class Error_code {
   OK = 0,           ///< success
   INVALID_INPUT,    ///< the mesh is not a valid disk-topology triangle mesh (message says where)
   OPTIMIZER_FAILED, ///< a position optimizer failed (message says why)
-  INVERTED_RESULT   ///< finished, but the result has inverted UV triangles where the energy forbids them
+  INVERTED_RESULT,  ///< finished, but the result has inverted UV triangles where the energy forbids
+                    ///< them
+  INVALID_OPTION    ///< an option is out of range (message names it); nothing was done
 };
 
 inline const char* error_code_message(Error_code c) {
   static const char* const msg[] = {"success", "invalid input mesh", "position optimizer failed",
-                                    "the result has inverted UV triangles"};
+                                    "the result has inverted UV triangles",
+                                    "an option is out of range"};
   return msg[static_cast<int>(c)];
+}
+
+inline std::ostream& operator<<(std::ostream& os, Error_code c) {
+  return os << error_code_message(c);
 }
 
 /// How harmonic and conformal energies use the fact that every
@@ -110,6 +118,15 @@ struct Parameterization_result {
   bool ok() const { return code == Error_code::OK; }
 };
 
+/// The first option of `options` out of range, named with its value
+/// (`alternation_options_error()`, `optimizer_options_error()`), or an empty
+/// string; `parameterize()` refuses such options (`Error_code::INVALID_OPTION`)
+/// before anything runs.
+inline std::string parameterization_options_error(const Parameterization_options& options) {
+  const std::string a = alternation_options_error(options.alternation);
+  return a.empty() ? optimizer_options_error(options.optimizer) : a;
+}
+
 namespace internal {
 // Scales `uv` about its first vertex so that the UV area equals the surface
 // area (a similarity: the reported conformal energy does not change).
@@ -140,6 +157,11 @@ parameterize(Intrinsic_triangulation<GeomTraits>& tr, const DistortionEnergy& en
   if (!tr.is_valid()) {
     res.code = Error_code::INVALID_INPUT;
     res.message = tr.error();
+    return res;
+  }
+  res.message = parameterization_options_error(options);
+  if (!res.message.empty()) {
+    res.code = Error_code::INVALID_OPTION;
     return res;
   }
   Alternation_options alt = options.alternation;
@@ -227,15 +249,19 @@ Parameterization_result<> parameterize(const TriangleMesh& tm, const DistortionE
                                        const Parameterization_options& options =
                                            Parameterization_options()) {
   typedef typename boost::property_traits<VertexUVMap>::value_type Point_2;
+  auto refuse = [](Error_code code, const std::string& message) {
+    Parameterization_result<> res;
+    res.energy_name = DistortionEnergy::name();
+    res.code = code;
+    res.message = message;
+    return res;
+  };
+  // a bad option first: it costs less to report than validating the mesh
+  const std::string bad_option = parameterization_options_error(options);
+  if (!bad_option.empty()) return refuse(Error_code::INVALID_OPTION, bad_option);
   if (options.validate_input) {
     const Validation_result v = validate_disk_triangle_mesh(tm, options.validation);
-    if (!v.ok()) {
-      Parameterization_result<> res;
-      res.energy_name = DistortionEnergy::name();
-      res.code = Error_code::INVALID_INPUT;
-      res.message = v.message;
-      return res;
-    }
+    if (!v.ok()) return refuse(Error_code::INVALID_INPUT, v.message);
   }
   Intrinsic_triangulation<> tr(tm);
   Parameterization_result<> res = parameterize(tr, energy, UV_map(), options);

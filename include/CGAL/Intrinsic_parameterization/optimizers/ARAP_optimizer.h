@@ -75,7 +75,7 @@ Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map
   internal::Wall_timer timer;
   Optimizer_result r;
   const ARAP_energy energy;
-  if (!internal::check_triangulation(tr, r)) {
+  if (!internal::check_triangulation(tr, options, r)) {
     r.seconds = timer.seconds();
     return r;
   }

@@ -328,7 +328,8 @@ Optimizer_result conformal_map(const Intrinsic_triangulation<GT>& tr, UV_map& uv
   Optimizer_result r;
   const Conformal_energy energy;
   std::vector<std::size_t> loop;
-  if (!internal::check_triangulation(tr, r) || !internal::checked_boundary_loop(tr, loop, r)) {
+  if (!internal::check_triangulation(tr, options, r) ||
+      !internal::checked_boundary_loop(tr, loop, r)) {
     r.seconds = timer.seconds();
     return r;
   }

@@ -64,7 +64,7 @@ Optimizer_result harmonic_map(const Intrinsic_triangulation<GT>& tr, UV_map& uv,
   internal::Wall_timer timer;
   Optimizer_result r;
   const Harmonic_energy energy;
-  if (!internal::check_triangulation(tr, r)) {
+  if (!internal::check_triangulation(tr, options, r)) {
     r.seconds = timer.seconds();
     return r;
   }
@@ -101,7 +101,7 @@ minimize_quadratic_fixed_boundary(const DistortionEnergy& energy,
                                   const Optimizer_options& options = Optimizer_options()) {
   internal::Wall_timer timer;
   Optimizer_result r;
-  if (!internal::check_triangulation(tr, r)) {
+  if (!internal::check_triangulation(tr, options, r)) {
     r.seconds = timer.seconds();
     return r;
   }

@@ -149,7 +149,7 @@ Optimizer_result minimize_projected_newton(const DistortionEnergy& energy,
                                            const Optimizer_options& options = Optimizer_options()) {
   internal::Wall_timer timer;
   Optimizer_result r;
-  if (!internal::check_triangulation(tr, r)) {
+  if (!internal::check_triangulation(tr, options, r)) {
     r.seconds = timer.seconds();
     return r;
   }

@@ -20,7 +20,9 @@
 #include <iosfwd>
 #include <limits>
 #include <memory>
+#include <cmath>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -265,6 +267,61 @@ struct Optimizer_options {
     return *this;
   }
 };
+
+namespace internal {
+// "Type::field must be <what> (got <value>)", the value as a stream prints it
+// (1e-12, nan, inf).
+template <class T>
+std::string option_error(const char* field, const char* what, const T& value) {
+  std::ostringstream os;
+  os << field << " must be " << what << " (got " << value << ")";
+  return os.str();
+}
+inline bool finite_at_least(double x, double lo) {
+  return std::isfinite(x) && x >= lo;
+}
+} // namespace internal
+
+/// \ingroup PkgIntrinsicParameterizationOptimizers
+/// The first field of `o` that is out of range, named with its value, or an
+/// empty string when all are valid. The optimizers refuse such options
+/// (`Optimizer_status::INVALID_OPTION` with this message) rather than run
+/// with them: a NaN or negative tolerance would never stop, a zero radius
+/// would collapse the map to a point, a zero step fraction would never move.
+/// (`conformal_pins` depend on the triangulation; the conformal optimizer
+/// checks them.)
+inline std::string optimizer_options_error(const Optimizer_options& o) {
+  using internal::finite_at_least;
+  using internal::option_error;
+  if (o.max_iterations < 0)
+    return option_error("Optimizer_options::max_iterations", ">= 0", o.max_iterations);
+  if (!finite_at_least(o.relative_energy_tolerance, 0))
+    return option_error("Optimizer_options::relative_energy_tolerance", "finite and >= 0",
+                        o.relative_energy_tolerance);
+  if (!finite_at_least(o.pause_relative_decrease, 0))
+    return option_error("Optimizer_options::pause_relative_decrease", "finite and >= 0",
+                        o.pause_relative_decrease);
+  if (!finite_at_least(o.gradient_tolerance, 0))
+    return option_error("Optimizer_options::gradient_tolerance", "finite and >= 0",
+                        o.gradient_tolerance);
+  if (!std::isfinite(o.circle_center.x()) || !std::isfinite(o.circle_center.y()))
+    return option_error("Optimizer_options::circle_center", "finite", o.circle_center.transpose());
+  if (!(std::isfinite(o.circle_radius) && o.circle_radius > 0))
+    return option_error("Optimizer_options::circle_radius", "finite and > 0", o.circle_radius);
+  if (!finite_at_least(o.tutte_min_boundary_spacing, 0))
+    return option_error("Optimizer_options::tutte_min_boundary_spacing", "finite and >= 0",
+                        o.tutte_min_boundary_spacing);
+  if (!(o.max_step_fraction > 0 && o.max_step_fraction <= 1))
+    return option_error("Optimizer_options::max_step_fraction", "in (0, 1]", o.max_step_fraction);
+  if (!(o.armijo_constant >= 0 && o.armijo_constant < 1))
+    return option_error("Optimizer_options::armijo_constant", "in [0, 1)", o.armijo_constant);
+  if (!finite_at_least(o.newton_regularization, 0))
+    return option_error("Optimizer_options::newton_regularization", "finite and >= 0",
+                        o.newton_regularization);
+  if (o.arap_anderson_depth < 0)
+    return option_error("Optimizer_options::arap_anderson_depth", ">= 0", o.arap_anderson_depth);
+  return std::string();
+}
 
 /// \ingroup PkgIntrinsicParameterizationOptimizers
 /// What a position optimizer reports.

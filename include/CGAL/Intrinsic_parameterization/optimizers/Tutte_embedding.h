@@ -48,7 +48,8 @@ Optimizer_result tutte_embedding(const Intrinsic_triangulation<GT>& tr, UV_map& 
   internal::Wall_timer timer;
   Optimizer_result r;
   std::vector<std::size_t> loop;
-  if (!internal::check_triangulation(tr, r) || !internal::checked_boundary_loop(tr, loop, r)) {
+  if (!internal::check_triangulation(tr, options, r) ||
+      !internal::checked_boundary_loop(tr, loop, r)) {
     r.seconds = timer.seconds();
     return r;
   }

@@ -53,9 +53,13 @@ inline bool fail(Optimizer_result& r, Optimizer_status s, const std::string& det
   return false;
 }
 
-/// The triangulation is usable: valid, nonempty, no removed elements.
+/// The options are in range (`optimizer_options_error()`) and the
+/// triangulation is usable: valid, nonempty, no removed elements.
 template <class GT>
-bool check_triangulation(const Intrinsic_triangulation<GT>& tr, Optimizer_result& r) {
+bool check_triangulation(const Intrinsic_triangulation<GT>& tr, const Optimizer_options& options,
+                         Optimizer_result& r) {
+  const std::string bad_option = optimizer_options_error(options);
+  if (!bad_option.empty()) return fail(r, Optimizer_status::INVALID_OPTION, bad_option);
   if (!tr.is_valid()) return fail(r, Optimizer_status::INVALID_TRIANGULATION, tr.error());
   if (tr.number_of_faces() == 0 || tr.number_of_vertices() < 3)
     return fail(r, Optimizer_status::INVALID_TRIANGULATION, "empty triangulation");
