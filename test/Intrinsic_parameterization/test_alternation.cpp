@@ -376,6 +376,23 @@ BOOST_AUTO_TEST_CASE(out_of_range_alternation_options_are_refused) {
   alt.flip.tau = 0; // the end of the range is valid
   BOOST_TEST(IP::alternation_options_error(alt).empty());
   BOOST_TEST(IP::flip_pass(tr, uv, IP::ARAP_energy(), alt.flip).error.empty());
+
+  // UVs of the wrong size: refused by the flip pass, reported by the alternation
+  IP::UV_map short_uv(uv.begin(), uv.end() - 1);
+  const IP::Flip_pass_statistics s2 = IP::flip_pass(tr, short_uv, IP::ARAP_energy());
+  BOOST_TEST(s2.error.find(std::to_string(uv.size() - 1) + " UVs for " + std::to_string(uv.size()) +
+                           " vertices") != std::string::npos,
+             s2.error);
+  BOOST_TEST(s2.candidates == 0u);
+  const IP::Alternation_result a2 = IP::alternating_minimization(
+      tr, uv, IP::ARAP_energy(),
+      [&](Tr&, IP::UV_map& u, std::size_t, double) {
+        u.pop_back(); // a faulty position step
+        return IP::Position_step_result();
+      },
+      IP::Alternation_options());
+  BOOST_TEST(!a2.ok);
+  BOOST_TEST(a2.message == s2.error);
 }
 
 // Without flips, the interleaved schedule of the iterative energies does not

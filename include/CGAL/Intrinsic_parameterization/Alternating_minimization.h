@@ -338,6 +338,12 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
       t = Clock::now();
       rec.flip_pass = flip_pass(tr, uv, energy, options.flip);
       rec.seconds_flips = seconds_since(t);
+      if (!rec.flip_pass.error.empty()) { // (a position step that left `uv` the wrong size)
+        res.ok = false;
+        res.message = rec.flip_pass.error;
+        res.iterations.push_back(rec);
+        break;
+      }
       rec.energy_after_flips = p.energy + rec.flip_pass.energy_change;
       res.total_flips += rec.flip_pass.flips;
     }

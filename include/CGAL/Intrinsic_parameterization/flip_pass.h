@@ -97,8 +97,8 @@ struct Flip_pass_statistics {
   bool hit_flip_limit = false;
   double seconds = 0;
   std::vector<Flip_record> records;
-  /// Non-empty when the options were out of range (`flip_pass_options_error()`):
-  /// nothing was evaluated or flipped.
+  /// Non-empty when the options were out of range (`flip_pass_options_error()`)
+  /// or `uv` does not have one entry per vertex: nothing was evaluated or flipped.
   std::string error;
 };
 
@@ -226,6 +226,9 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
   const auto& m = tr.mesh();
   Flip_pass_statistics st;
   st.error = flip_pass_options_error(options);
+  if (st.error.empty() && uv.size() != tr.number_of_vertices())
+    st.error = "flip_pass: " + std::to_string(uv.size()) + " UVs for " +
+               std::to_string(tr.number_of_vertices()) + " vertices";
   if (!st.error.empty()) return st;
   const std::size_t max_flips = options.max_flips ? options.max_flips : 20 * m.number_of_edges();
 

@@ -17,6 +17,7 @@
 #include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_options.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/assertions.h>
 
 #include <Eigen/Core>
 
@@ -129,7 +130,7 @@ struct Orientation_count {
 
 /// \ingroup PkgIntrinsicParameterizationOptimizers
 /// Counts the faces of `tr` whose UV triangle (corners in face order) is
-/// clockwise or degenerate, exactly.
+/// clockwise or degenerate, exactly. `uv` must have one entry per vertex.
 template <class GT>
 Orientation_count count_inverted_triangles(const Intrinsic_triangulation<GT>& tr,
                                            const UV_map& uv) {
@@ -137,6 +138,7 @@ Orientation_count count_inverted_triangles(const Intrinsic_triangulation<GT>& tr
   typedef K::Point_2 P;
   const K::Orientation_2 orientation = K().orientation_2_object();
   const auto& m = tr.mesh();
+  CGAL_precondition(uv.size() == m.number_of_vertices());
   Orientation_count c;
   for (auto f : m.faces()) {
     const auto h = m.halfedge(f);
@@ -246,6 +248,7 @@ Energy_value evaluate_energy(const DistortionEnergy& energy, const Intrinsic_tri
                              const UV_map& uv) {
   // one face at a time (same terms, same order as on `internal::face_data(tr)`)
   const auto& m = tr.mesh();
+  CGAL_precondition(uv.size() == m.number_of_vertices());
   Energy_value e;
   for (auto f : m.faces()) {
     const auto h = m.halfedge(f);
