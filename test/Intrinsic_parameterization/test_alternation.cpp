@@ -7,6 +7,7 @@
 
 #include <CGAL/Intrinsic_parameterization/Alternating_minimization.h>
 #include <CGAL/Intrinsic_parameterization/Common_subdivision.h>
+#include <CGAL/Intrinsic_parameterization/Intrinsic_parameterizer_3.h>
 #include <CGAL/Intrinsic_parameterization/Normal_coordinates.h>
 #include <CGAL/Intrinsic_parameterization/energies/ARAP_energy.h>
 #include <CGAL/Intrinsic_parameterization/energies/Conformal_energy.h>
@@ -15,6 +16,9 @@
 #include <CGAL/Intrinsic_parameterization/flip_pass.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_workspace.h>
 #include <CGAL/Intrinsic_parameterization/parameterize.h>
+
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
 
 #include "test_support.h"
 
@@ -393,6 +397,50 @@ BOOST_AUTO_TEST_CASE(out_of_range_alternation_options_are_refused) {
       IP::Alternation_options());
   BOOST_TEST(!a2.ok);
   BOOST_TEST(a2.message == s2.error);
+}
+
+// The CGAL entry point: Intrinsic_parameterizer_3 through
+// Surface_mesh_parameterization::parameterize() gives parameterize()'s UVs
+// (same options, deterministic), and its errors name the problem.
+BOOST_AUTO_TEST_CASE(cgal_parameterizer_3_entry_point) {
+  namespace SMP = CGAL::Surface_mesh_parameterization;
+  typedef CGAL::Epick::Point_2 Point_2;
+  Mesh mesh = ip_test::load(ip_test::repo_mesh("optcuts_cat"));
+  auto uvmap = mesh.add_property_map<Mesh::Vertex_index, Point_2>("v:uv").first;
+  const Mesh::Halfedge_index bhd = CGAL::Polygon_mesh_processing::longest_border(mesh).first;
+  IP::Intrinsic_parameterizer_3<Mesh> parameterizer;
+  BOOST_TEST_REQUIRE(SMP::parameterize(mesh, parameterizer, bhd, uvmap) == SMP::OK,
+                     parameterizer.error_message());
+  BOOST_TEST(parameterizer.result().ok());
+  BOOST_TEST(parameterizer.result().alternation.total_flips > 0u);
+  BOOST_TEST(parameterizer.result().inverted_triangles == 0u);
+  const auto direct = run<IP::Symmetric_Dirichlet_energy>(mesh, true);
+  BOOST_TEST_REQUIRE(direct.ok(), direct.message);
+  BOOST_TEST(direct.energy == parameterizer.result().energy);
+  std::size_t i = 0, same = 0;
+  for (Mesh::Vertex_index v : mesh.vertices()) {
+    same += uvmap[v].x() == direct.uv[i].x() && uvmap[v].y() == direct.uv[i].y();
+    ++i;
+  }
+  BOOST_TEST(same == mesh.number_of_vertices());
+
+  // an interior halfedge instead of a border one
+  Mesh::Halfedge_index interior = mesh.halfedge(*mesh.faces().begin());
+  BOOST_TEST(SMP::parameterize(mesh, parameterizer, interior, uvmap) == SMP::ERROR_WRONG_PARAMETER);
+  BOOST_TEST(parameterizer.error_message().find("not a border halfedge") != std::string::npos);
+  // an option out of range
+  IP::Intrinsic_parameterizer_3<Mesh> bad;
+  bad.options().alternation.flip.tau = -1;
+  BOOST_TEST(SMP::parameterize(mesh, bad, bhd, uvmap) == SMP::ERROR_WRONG_PARAMETER);
+  BOOST_TEST(bad.error_message().find("Flip_pass_options::tau must be") != std::string::npos,
+             bad.error_message());
+  // a mirrored (inverted) warm start for the barrier energy
+  for (Mesh::Vertex_index v : mesh.vertices())
+    uvmap[v] = Point_2(-uvmap[v].x(), uvmap[v].y());
+  IP::Intrinsic_parameterizer_3<Mesh> warm;
+  warm.set_initial_uv_from_uvmap(true);
+  BOOST_TEST(SMP::parameterize(mesh, warm, bhd, uvmap) == SMP::ERROR_NO_1_TO_1_MAPPING);
+  BOOST_TEST(warm.error_message().find("inverted") != std::string::npos, warm.error_message());
 }
 
 // Without flips, the interleaved schedule of the iterative energies does not
