@@ -399,6 +399,21 @@ BOOST_AUTO_TEST_CASE(out_of_range_alternation_options_are_refused) {
   BOOST_TEST(a2.message == s2.error);
 }
 
+// A planar mesh has an exact isometry: ARAP reaches it up to rounding, and no
+// flip can lower an energy that is zero; the acceptance threshold is the
+// rounding scale of the density (ARAP_energy::density_magnitude()), so the
+// alternation makes no flip. (Against |E| alone it made 29 flips here, on
+// rounding noise of an energy ~1e-26.)
+BOOST_AUTO_TEST_CASE(arap_on_a_planar_mesh_flips_nothing) {
+  const Mesh mesh = ip_test::load(ip_test::repo_mesh("libigl_grid"));
+  const auto r = run<IP::ARAP_energy>(mesh, true);
+  BOOST_TEST_REQUIRE(r.ok(), r.message);
+  const double area = r.triangulation->total_area();
+  BOOST_TEST(r.raw_energy <= 1e-20 * area, r.raw_energy << " for area " << area);
+  BOOST_TEST(r.alternation.total_flips == 0u);
+  BOOST_TEST(r.alternation.iterations.size() == 1u);
+}
+
 // The CGAL entry point: Intrinsic_parameterizer_3 through
 // Surface_mesh_parameterization::parameterize() gives parameterize()'s UVs
 // (same options, deterministic), and its errors name the problem.

@@ -525,6 +525,39 @@ BOOST_AUTO_TEST_CASE(isometry) {
   }
 }
 
+// (5b) density_magnitude() bounds the change of the density under a
+// relative perturbation of J's entries (size eps): |D(J + dJ) - D(J)| <=
+// eps·m(J) + 2·eps²·||J||² for ARAP (dD = 2(q - 1)dq + 2r dr), 4·eps·m(J) +
+// 2·eps²·||J||² for the conformal density (|<J - cof J, dJ>| <= 2 eps ||J||²),
+// from isometries (D ~ 1e-30) to strong distortion. Near an isometry m(J) is
+// far above D, which is the point of it.
+BOOST_AUTO_TEST_CASE(density_magnitude_bounds_rounding_sensitivity) {
+  Rng rng;
+  const IP::ARAP_energy arap;
+  const IP::Conformal_energy conformal;
+  std::size_t near_isometry = 0;
+  for (int n = 0; n < 100000; ++n) {
+    // J = R (I + s·N), s from 1e-15 to 1
+    const double s = std::pow(10.0, rng.uni(-15, 0));
+    Matrix2d N;
+    N << rng.uni(-1, 1), rng.uni(-1, 1), rng.uni(-1, 1), rng.uni(-1, 1);
+    const Matrix2d J = rot(rng.uni(0, 6.3)) * (Matrix2d::Identity() + s * N);
+    const double eps = std::pow(10.0, rng.uni(-12, -6));
+    Matrix2d dJ;
+    for (int i = 0; i < 4; ++i)
+      dJ(i % 2, i / 2) = eps * rng.uni(-1, 1) * J(i % 2, i / 2);
+    const double slack = 2 * eps * eps * J.squaredNorm() + 1e-15 * arap.density_magnitude(J);
+    const double d = std::abs(arap.density(J + dJ) - arap.density(J));
+    BOOST_CHECK_LE(d, eps * arap.density_magnitude(J) + slack);
+    BOOST_CHECK_GE(arap.density_magnitude(J), arap.density(J));
+    const double dc = std::abs(conformal.density(J + dJ) - conformal.density(J));
+    BOOST_CHECK_LE(dc, 4 * eps * conformal.density_magnitude(J) + 2 * eps * eps * J.squaredNorm() +
+                           1e-15 * conformal.density_magnitude(J));
+    near_isometry += arap.density(J) < 1e-12 && arap.density_magnitude(J) > 1e5 * arap.density(J);
+  }
+  BOOST_TEST(near_isometry > 1000u); // the regime the member is for was sampled
+}
+
 // (6) inverted UV triangles, and degenerate input: no NaN, documented values.
 BOOST_AUTO_TEST_CASE(inverted_and_degenerate) {
   Rng rng;

@@ -82,4 +82,18 @@ public:
   Eigen::Matrix4d density_hessian(const Eigen::Matrix2d& J, bool project_to_psd) const;
 
   /// @}
+
+  /// \name Optional
+  /// @{
+
+  /// The rounding scale of `density(J)` (optional; when absent, |D(J)|):
+  /// the flip pass accepts a flip only when it lowers the energy by more
+  /// than `Flip_pass_options::tau` times the sum of area × this over the
+  /// four triangles. Give it when D cancels large terms near its minimum,
+  /// e.g. ½‖J‖² + |det J| for the conformal energy and
+  /// D + 2·sqrt(2D)·‖J‖_F for ARAP, so that energy changes at the level of
+  /// rounding noise are not taken for decreases.
+  double density_magnitude(const Eigen::Matrix2d& J) const;
+
+  /// @}
 };

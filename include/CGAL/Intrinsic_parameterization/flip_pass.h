@@ -24,6 +24,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -50,8 +51,10 @@ struct Flip_pass_options {
   unsigned int seed = 0; ///< for `Flip_order::Random`: same seed, same result, bit for bit
   /// A flip is accepted when ΔE < −tau · M, M the magnitude of the four
   /// triangles' energies (|E| of the two old and two new triangles, or, for an
-  /// energy with a `density_magnitude()` member such as the conformal one,
-  /// the size of the terms that cancel in it). The default 1e-12 is ~5000
+  /// energy with a `density_magnitude()` member such as the conformal and
+  /// ARAP ones, the rounding scale of its density: the terms that cancel in
+  /// it, which near a conformal map or an isometry are far larger than the
+  /// density itself). The default 1e-12 is ~5000
   /// ulps: far above the rounding noise of the diamond's energy, far below any
   /// decrease worth having; it prevents cycling between triangulations of
   /// equal energy (e.g. the two diagonals of a cocircular quad of a flat mesh).
@@ -91,7 +94,7 @@ struct Flip_pass_statistics {
   std::size_t rejected_not_simple = 0; ///< new edge exists already / same opposite vertex
   std::size_t rejected_degree = 0;     ///< a vertex would drop below its minimal degree
   std::size_t rejected_degenerate = 0; ///< the rounded new length would give a degenerate triangle
-  std::size_t rejected_no_decrease = 0; ///< ΔE ≥ −tau·|E_diamond| (admissible or not)
+  std::size_t rejected_no_decrease = 0; ///< ΔE ≥ −tau·M (see `tau`; admissible or not)
   std::size_t skipped_delaunay = 0;    ///< locally Delaunay, skipped by `delaunay_prefilter`
   double energy_change = 0;            ///< Σ ΔE of the accepted flips (raw energy units)
   bool hit_flip_limit = false;
@@ -114,8 +117,9 @@ inline std::string flip_pass_options_error(const Flip_pass_options& o) {
 namespace internal {
 
 // The magnitude of a triangle's energy terms: area · Energy::density_magnitude(J)
-// when the energy has that optional member (terms that cancel, as in the
-// conformal density), else |energy|. Acceptance thresholds are relative to it.
+// when the energy has that optional member (its rounding scale, as the terms
+// that cancel in the conformal density), else |energy|; never below |energy|.
+// Acceptance thresholds are relative to it.
 template <class Energy, class = void>
 struct Has_density_magnitude : std::false_type {};
 template <class Energy>
@@ -129,24 +133,27 @@ double triangle_energy_magnitude(const Energy& energy, const Rest_triangle& t, d
                                  const Eigen::Vector2d& uk) {
   if constexpr (Has_density_magnitude<Energy>::value) {
     if (t.is_degenerate()) return 0.0;
-    return t.area * energy.density_magnitude(triangle_jacobian(t, ui, uj, uk));
+    // (at least |value| also under rounding, as `evaluate_flip()` relies on)
+    return (std::max)(t.area * energy.density_magnitude(triangle_jacobian(t, ui, uj, uk)),
+                      std::abs(value));
   } else {
     (void)energy, (void)t, (void)ui, (void)uj, (void)uk;
     return std::abs(value);
   }
 }
 
-// Energy (and magnitude) of the triangle of halfedge h (corners source(h), target(h), the third).
+// Energy (and, if `magnitude` is not null, magnitude) of the triangle of
+// halfedge h (corners source(h), target(h), the third).
 template <class Energy, class Tr>
 double face_energy(const Energy& energy, const Tr& tr, typename Tr::halfedge_descriptor h,
-                   const std::vector<Eigen::Vector2d>& uv, double* magnitude) {
+                   const std::vector<Eigen::Vector2d>& uv, double* magnitude = nullptr) {
   const auto& m = tr.mesh();
   const std::array<double, 3> L = tr.face_lengths(h);
   const Rest_triangle t(L[0], L[1], L[2]);
   const Eigen::Vector2d &a = uv[m.source(h).idx()], &b = uv[m.target(h).idx()],
                         &c = uv[m.target(m.next(h)).idx()];
   const double e = triangle_energy(energy, t, a, b, c);
-  *magnitude = triangle_energy_magnitude(energy, t, e, a, b, c);
+  if (magnitude) *magnitude = triangle_energy_magnitude(energy, t, e, a, b, c);
   return e;
 }
 
@@ -162,9 +169,10 @@ struct Flip_candidate {
   bool decreases(double tau) const { return delta < -tau * magnitude; }
 };
 
-// `old_faces(f, g, &energy, &magnitude)` gives the summed energy and
-// magnitude of the two faces of the diamond (from a cache or computed on
-// demand). The energy change comes first, and the admissibility checks
+// `old_faces(f, g, &energy, &abs_energy)` gives the summed energy and
+// absolute energy of the two faces of the diamond, `old_magnitudes(f, g)`
+// their summed magnitude (from caches or computed on demand). The energy
+// change comes first, and the admissibility checks
 // (exact intrinsic convexity, degrees, an existing edge kl, UV convexity)
 // follow only for a flip that decreases the energy by more than `tau` times
 // its magnitude: most candidates decrease nothing, and the checks cost more
@@ -175,10 +183,10 @@ struct Flip_candidate {
 // failing test in the order: validity of the new triangles, decrease,
 // `check_flip()`'s order, UV convexity (`uv_convex` is only tested for a
 // decreasing, admissible flip).
-template <class Energy, class Tr, class OldFaces>
+template <class Energy, class Tr, class OldFaces, class OldMagnitudes>
 Flip_candidate evaluate_flip(const Energy& energy, const Tr& tr, const typename Tr::Diamond& d,
                              const std::vector<Eigen::Vector2d>& uv, OldFaces&& old_faces,
-                             double tau) {
+                             OldMagnitudes&& old_magnitudes, double tau) {
   typedef CGAL::Epick::Point_2 P2;
   Flip_candidate c;
   const double n = Tr::flipped_length(d);
@@ -193,13 +201,24 @@ Flip_candidate evaluate_flip(const Energy& energy, const Tr& tr, const typename 
   const Rest_triangle t1(n, d.l_lj, d.l_jk), t2(n, d.l_ki, d.l_il);
   const double e1 = triangle_energy(energy, t1, uk, ul, uj);
   const double e2 = triangle_energy(energy, t2, ul, uk, ui);
-  double old_magnitude = 0;
-  old_faces(m.face(d.h), m.face(m.opposite(d.h)), &c.old_energy, &old_magnitude);
-  c.magnitude = old_magnitude + triangle_energy_magnitude(energy, t1, e1, uk, ul, uj) +
-                triangle_energy_magnitude(energy, t2, e2, ul, uk, ui);
+  const typename Tr::face_descriptor f = m.face(d.h), g = m.face(m.opposite(d.h));
+  double old_abs = 0;
+  old_faces(f, g, &c.old_energy, &old_abs);
   c.delta = (e1 + e2) - c.old_energy;
   if (!std::isfinite(c.delta)) c.delta = std::numeric_limits<double>::infinity();
+  // A triangle's magnitude is at least |its energy|, so a candidate that does
+  // not beat the threshold with the four |energies| in place of the
+  // magnitudes cannot beat it with them: the magnitudes (of an energy with
+  // `density_magnitude()`, which costs about as much as the energy) are
+  // computed only for the few candidates left, and the decisions are those
+  // of computing them always.
+  c.magnitude = old_abs + std::abs(e1) + std::abs(e2);
   if (!c.decreases(tau)) return c; // status OK: counted as "no decrease"
+  if constexpr (Has_density_magnitude<Energy>::value) {
+    c.magnitude = old_magnitudes(f, g) + triangle_energy_magnitude(energy, t1, e1, uk, ul, uj) +
+                  triangle_energy_magnitude(energy, t2, e2, ul, uk, ui);
+    if (!c.decreases(tau)) return c;
+  }
   c.status = tr.check_flip_with_length(d, n);
   if (c.status != Flip_status::OK) return c;
   c.new_length = n;
@@ -232,31 +251,42 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
   if (!st.error.empty()) return st;
   const std::size_t max_flips = options.max_flips ? options.max_flips : 20 * m.number_of_edges();
 
-  // Face energy cache (energy and magnitude per face, from the face's own
-  // halfedge, which a flip sets to the new edge: entries stay bit-identical
-  // to a fresh evaluation). With the Delaunay prefilter almost every edge is
-  // skipped before any energy is needed, so the two faces of a candidate are
-  // then evaluated on demand instead (the same values, nothing per face).
+  // Face energy cache (from the face's own halfedge, which a flip sets to
+  // the new edge: entries stay bit-identical to a fresh evaluation). With the
+  // Delaunay prefilter almost every edge is skipped before any energy is
+  // needed, so the two faces of a candidate are then evaluated on demand
+  // instead (the same values, nothing per face).
+  // Magnitudes are needed for the few energy-decreasing candidates only (see
+  // `evaluate_flip()`): cached when first computed (NaN: not yet).
   const bool cached = !options.delaunay_prefilter;
   std::vector<double> fe, fm;
   if (cached) {
     fe.resize(m.number_of_faces());
-    fm.resize(m.number_of_faces());
     for (auto f : m.faces())
-      fe[f.idx()] = internal::face_energy(energy, tr, m.halfedge(f), uv, &fm[f.idx()]);
+      fe[f.idx()] = internal::face_energy(energy, tr, m.halfedge(f), uv);
+    if (internal::Has_density_magnitude<Energy>::value)
+      fm.assign(m.number_of_faces(), std::numeric_limits<double>::quiet_NaN());
   }
-  auto old_faces = [&](typename Tr::face_descriptor f, typename Tr::face_descriptor g, double* e,
-                       double* mag) {
-    if (cached) {
-      *e = fe[f.idx()] + fe[g.idx()];
-      *mag = fm[f.idx()] + fm[g.idx()];
-    } else {
-      double mf = 0, mg = 0;
-      const double ef = internal::face_energy(energy, tr, m.halfedge(f), uv, &mf);
-      const double eg = internal::face_energy(energy, tr, m.halfedge(g), uv, &mg);
-      *e = ef + eg;
-      *mag = mf + mg;
+  auto old_magnitudes = [&](typename Tr::face_descriptor f, typename Tr::face_descriptor g) {
+    double sum = 0;
+    for (typename Tr::face_descriptor x : {f, g}) {
+      double mx = 0;
+      if (!cached || std::isnan(fm[x.idx()])) {
+        internal::face_energy(energy, tr, m.halfedge(x), uv, &mx);
+        if (cached) fm[x.idx()] = mx;
+      } else {
+        mx = fm[x.idx()];
+      }
+      sum += mx;
     }
+    return sum;
+  };
+  auto old_faces = [&](typename Tr::face_descriptor f, typename Tr::face_descriptor g, double* e,
+                       double* abs_e) {
+    const double ef = cached ? fe[f.idx()] : internal::face_energy(energy, tr, m.halfedge(f), uv);
+    const double eg = cached ? fe[g.idx()] : internal::face_energy(energy, tr, m.halfedge(g), uv);
+    *e = ef + eg;
+    *abs_e = std::abs(ef) + std::abs(eg);
   };
 
   // Evaluates e and flips it when accepted (the face energy cache follows).
@@ -268,7 +298,7 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
     }
     const typename Tr::Diamond d = tr.diamond(e);
     const internal::Flip_candidate c =
-        internal::evaluate_flip(energy, tr, d, uv, old_faces, options.tau);
+        internal::evaluate_flip(energy, tr, d, uv, old_faces, old_magnitudes, options.tau);
     switch (c.status) {
     case Flip_status::OK:
       break;
@@ -304,8 +334,9 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
     const halfedge_descriptor h = tr.flip(d, c.new_length);
     if (cached) {
       const std::size_t f = m.face(h).idx(), g = m.face(m.opposite(h)).idx();
-      fe[f] = internal::face_energy(energy, tr, h, uv, &fm[f]);
-      fe[g] = internal::face_energy(energy, tr, m.opposite(h), uv, &fm[g]);
+      fe[f] = internal::face_energy(energy, tr, h, uv);
+      fe[g] = internal::face_energy(energy, tr, m.opposite(h), uv);
+      if (!fm.empty()) fm[f] = fm[g] = std::numeric_limits<double>::quiet_NaN();
     }
     ++st.flips;
     st.energy_change += c.delta;
@@ -334,7 +365,7 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
       if (options.delaunay_prefilter && tr.cached_delaunay_sign(e) != CGAL::NEGATIVE) return -1.0;
       const typename Tr::Diamond d = tr.diamond(e);
       const internal::Flip_candidate c =
-          internal::evaluate_flip(energy, tr, d, uv, old_faces, options.tau);
+          internal::evaluate_flip(energy, tr, d, uv, old_faces, old_magnitudes, options.tau);
       if (c.status != Flip_status::OK || !c.decreases(options.tau) || !c.uv_convex) return -1.0;
       return -c.delta - options.tau * c.magnitude; // > 0: worth flipping
     };

@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <cmath>
 
 namespace CGAL {
 namespace Intrinsic_parameterization {
@@ -42,6 +43,25 @@ class ARAP_energy : public Isotropic_energy_base<ARAP_energy> {
   double density(const Eigen::Matrix2d& J) const {
     const internal::Signed_svd_2 s = internal::signed_svd_2(J);
     return (s.q - 1.0) * (s.q - 1.0) + s.r * s.r;
+  }
+
+  /// Rounding scale of `density()` (optional member of `DistortionEnergy`,
+  /// see `Flip_pass_options::tau`): D + 2·sqrt(2D)·||J||_F bounds the change
+  /// of D under a relative perturbation of J's entries, divided by its size
+  /// (dD = 2(q - 1)dq + 2r dr). J carries the rounding of the UV differences
+  /// and of the rest shape, so near an isometry (D ~ 0, e.g. a developable
+  /// mesh whose map is exact up to rounding) D is known only to
+  /// ~eps·sqrt(D)·||J||, far above eps·D: against |E| alone, flip passes
+  /// accepted hundreds of "decreases" that were rounding noise (727 flips on
+  /// common3d_alligator, energy 2.5e-14 per unit area).
+  /// (D from q and r² = F² + G², one square root: this is a scale, and the
+  /// flip pass evaluates it for every candidate's new triangles.)
+  double density_magnitude(const Eigen::Matrix2d& J) const {
+    const double a = J(0, 0), b = J(0, 1), c = J(1, 0), d = J(1, 1);
+    const double E = 0.5 * (a + d), F = 0.5 * (a - d), G = 0.5 * (c + b), H = 0.5 * (c - b);
+    const double q = std::sqrt(E * E + H * H);
+    const double D = (q - 1.0) * (q - 1.0) + (F * F + G * G);
+    return D + 2.0 * std::sqrt(2.0 * D * (a * a + b * b + c * c + d * d));
   }
 
   /// The closest rotation R to J (identity when J has no conformal part).
