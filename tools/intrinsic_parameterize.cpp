@@ -578,17 +578,21 @@ int run(Run_context& ctx) {
   const std::string stats_path = IP::IO::internal::join_path(cli.output_dir, "stats.json");
   std::string error;
   if (res.code == IP::Error_code::OPTIMIZER_FAILED || !res.triangulation) {
-    if (res.code == IP::Error_code::INVALID_OPTION)
+    // (an option the library refuses is a usage error; the argument parser
+    // checks the same ranges, so this is a safety net)
+    const bool bad_option = res.code == IP::Error_code::INVALID_OPTION;
+    if (bad_option)
       std::cerr << "error: invalid option: " << res.message << "\n";
     else
       std::cerr << "error: " << Energy::name() << " optimization failed: " << res.message << "\n";
     ctx.seconds.total = seconds_since(ctx.start);
-    if (!IP::IO::internal::write_text_file(stats_path,
-                    stats_json<Energy>(ctx, opt, res, cli.compare_baseline ? &baseline : nullptr,
-                                       nullptr, "optimizer_failed", res.message),
-                    error))
+    if (!IP::IO::internal::write_text_file(
+            stats_path,
+            stats_json<Energy>(ctx, opt, res, cli.compare_baseline ? &baseline : nullptr, nullptr,
+                               bad_option ? "invalid_option" : "optimizer_failed", res.message),
+            error))
       std::cerr << "error: " << error << "\n";
-    return EXIT_BAD_INPUT;
+    return bad_option ? EXIT_USAGE : EXIT_BAD_INPUT;
   }
 
   const auto t_export = Clock::now();
