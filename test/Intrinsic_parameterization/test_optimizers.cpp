@@ -808,6 +808,36 @@ BOOST_AUTO_TEST_CASE(bad_input_reports_errors) {
     BOOST_TEST(r.status == IP::Optimizer_status::INVALID_TRIANGULATION);
     BOOST_TEST(r.message.find("vertex 58") != std::string::npos);
   }
+  // one boundary loop but genus 1 (a torus with a hole): every map to the
+  // plane folds, so each optimizer refuses it instead of returning one
+  {
+    const Tr t(load(bad + "nonzero_genus.off"));
+    BOOST_TEST_REQUIRE(t.is_valid());
+    std::vector<IP::Optimizer_result> results;
+    IP::UV_map u;
+    results.push_back(IP::harmonic_map(t, u));
+    results.push_back(IP::conformal_map(t, u));
+    results.push_back(IP::tutte_embedding(t, u));
+    u.clear();
+    results.push_back(IP::minimize_symmetric_dirichlet(t, u));
+    u.clear();
+    results.push_back(IP::arap_local_global(t, u));
+    for (const IP::Optimizer_result& x : results) {
+      BOOST_TEST(x.status == IP::Optimizer_status::INVALID_TRIANGULATION);
+      BOOST_TEST(x.message.find("not a topological disk") != std::string::npos, x.message);
+      BOOST_TEST(x.message.find("genus 1") != std::string::npos, x.message);
+    }
+  }
+  // a non-finite coordinate: the triangulation itself is invalid, naming the edge
+  {
+    const Tr t(load(bad + "non_finite_coordinate.ply"));
+    BOOST_TEST(!t.is_valid());
+    BOOST_TEST(t.error().find("non-finite length") != std::string::npos, t.error());
+    IP::UV_map u;
+    r = IP::conformal_map(t, u);
+    BOOST_TEST(r.status == IP::Optimizer_status::INVALID_TRIANGULATION);
+    BOOST_TEST(r.message == t.error());
+  }
 }
 
 // Options out of range are refused by every optimizer, naming the field and

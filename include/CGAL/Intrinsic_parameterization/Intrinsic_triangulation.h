@@ -488,6 +488,12 @@ private:
       const double d2 = CGAL::to_double(
           CGAL::squared_distance(get(vpm, in_vertices[a.idx()]), get(vpm, in_vertices[b.idx()])));
       m_length[e] = std::sqrt(d2);
+      if (!std::isfinite(m_length[e])) {
+        m_error = "edge " + std::to_string(e.idx()) + " (vertices " + std::to_string(a.idx()) +
+                  ", " + std::to_string(b.idx()) +
+                  ") has a non-finite length (non-finite or overflowing coordinates)";
+        return;
+      }
     }
     // degrees and border flags in one sweep over the halfedges (each
     // halfedge ends at one vertex; a border halfedge marks its target)

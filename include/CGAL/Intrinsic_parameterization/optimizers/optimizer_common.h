@@ -73,13 +73,23 @@ bool check_triangulation(const Intrinsic_triangulation<GT>& tr, const Optimizer_
   return true;
 }
 
-/// The boundary loop, with at least three vertices, or an error.
+/// The boundary loop, with at least three vertices, of a topological disk,
+/// or an error.
 template <class GT>
 bool checked_boundary_loop(const Intrinsic_triangulation<GT>& tr, std::vector<std::size_t>& loop,
                            Optimizer_result& r) {
   Optimizer_status s;
   loop = boundary_loop(tr, &s);
   if (s != Optimizer_status::OK) return fail(r, s, "");
+  // one boundary loop: V - E + F = 1 - 2 genus (a disk: 1), e.g. a torus
+  // with a hole, whose maps to the plane must fold
+  const long chi = static_cast<long>(tr.number_of_vertices()) -
+                   static_cast<long>(tr.number_of_edges()) +
+                   static_cast<long>(tr.number_of_faces());
+  if (chi != 1)
+    return fail(r, Optimizer_status::INVALID_TRIANGULATION,
+                "not a topological disk: one boundary loop but V - E + F = " + std::to_string(chi) +
+                    " (genus " + std::to_string((1 - chi) / 2) + ")");
   if (loop.size() < 3)
     return fail(r, Optimizer_status::BORDER_TOO_SHORT,
                 std::to_string(loop.size()) + " boundary vertices");
