@@ -272,6 +272,12 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
     return std::chrono::duration<double>(Clock::now() - t).count();
   };
   const auto t_start = Clock::now();
+  Alternation_result res;
+  res.message = alternation_options_error(options);
+  if (!res.message.empty()) {
+    res.ok = false;
+    return res;
+  }
   // without flips there is nothing to interleave: positions to convergence
   const std::size_t flip_every =
       options.flips ? resolved_flip_every(options, Energy::default_optimizer) : 0;
@@ -279,12 +285,6 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
   const double first_flip_decrease =
       resolved_first_flip_decrease(options, Energy::default_optimizer);
   const double min_flip_gain = resolved_min_relative_flip_gain(options, Energy::default_optimizer);
-  Alternation_result res;
-  res.message = alternation_options_error(options);
-  if (!res.message.empty()) {
-    res.ok = false;
-    return res;
-  }
   if (options.initial == Initial_triangulation::Delaunay) {
     const auto t = Clock::now();
     res.initial_delaunay = make_planar_intrinsic_Delaunay(tr);

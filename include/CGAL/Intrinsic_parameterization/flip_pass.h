@@ -15,7 +15,7 @@
 
 #include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_parameterization/energies/triangle_energy.h>
-#include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_options.h>
+#include <CGAL/Intrinsic_parameterization/internal/option_checks.h>
 #include <CGAL/Intrinsic_parameterization/predicates.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -13,16 +13,17 @@
 #ifndef CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_OPTIMIZER_OPTIONS_H
 #define CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_OPTIMIZER_OPTIONS_H
 
+#include <CGAL/Intrinsic_parameterization/internal/option_checks.h>
+
 #include <Eigen/Core>
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <iosfwd>
 #include <limits>
 #include <memory>
-#include <cmath>
 #include <ostream>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -267,20 +268,6 @@ struct Optimizer_options {
     return *this;
   }
 };
-
-namespace internal {
-// "Type::field must be <what> (got <value>)", the value as a stream prints it
-// (1e-12, nan, inf).
-template <class T>
-std::string option_error(const char* field, const char* what, const T& value) {
-  std::ostringstream os;
-  os << field << " must be " << what << " (got " << value << ")";
-  return os.str();
-}
-inline bool finite_at_least(double x, double lo) {
-  return std::isfinite(x) && x >= lo;
-}
-} // namespace internal
 
 /// \ingroup PkgIntrinsicParameterizationOptimizers
 /// The first field of `o` that is out of range, named with its value, or an
