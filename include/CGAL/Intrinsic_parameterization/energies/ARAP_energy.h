@@ -53,15 +53,10 @@ class ARAP_energy : public Isotropic_energy_base<ARAP_energy> {
   /// mesh whose map is exact up to rounding) D is known only to
   /// ~eps·sqrt(D)·||J||, far above eps·D: against |E| alone, flip passes
   /// accepted hundreds of "decreases" that were rounding noise (727 flips on
-  /// common3d_alligator, energy 2.5e-14 per unit area).
-  /// (D from q and r² = F² + G², one square root: this is a scale, and the
-  /// flip pass evaluates it for every candidate's new triangles.)
+  /// common3d_alligator, raw energy 2.5e-14).
   double density_magnitude(const Eigen::Matrix2d& J) const {
-    const double a = J(0, 0), b = J(0, 1), c = J(1, 0), d = J(1, 1);
-    const double E = 0.5 * (a + d), F = 0.5 * (a - d), G = 0.5 * (c + b), H = 0.5 * (c - b);
-    const double q = std::sqrt(E * E + H * H);
-    const double D = (q - 1.0) * (q - 1.0) + (F * F + G * G);
-    return D + 2.0 * std::sqrt(2.0 * D * (a * a + b * b + c * c + d * d));
+    const double D = density(J);
+    return D + 2.0 * std::sqrt(2.0 * D) * J.norm();
   }
 
   /// The closest rotation R to J (identity when J has no conformal part).
