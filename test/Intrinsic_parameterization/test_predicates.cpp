@@ -74,11 +74,15 @@ std::ostream& operator<<(std::ostream& os, const Diamond& d) {
   return os;
 }
 
+// (the Delaunay sign of two valid triangles by the entry point without the
+// validity tests, which delaunay_sign() otherwise uses)
 Answer predicates_answer(const Diamond& d) {
-  return {IP::is_valid_triangle(d.l_ij, d.l_jk, d.l_ki),
-          IP::is_valid_triangle(d.l_ij, d.l_lj, d.l_il),
-          IP::is_strictly_convex_diamond(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj),
-          IP::delaunay_sign(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj)};
+  const bool valid_k = IP::is_valid_triangle(d.l_ij, d.l_jk, d.l_ki),
+             valid_l = IP::is_valid_triangle(d.l_ij, d.l_lj, d.l_il);
+  return {valid_k, valid_l, IP::is_strictly_convex_diamond(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj),
+          valid_k && valid_l
+              ? IP::delaunay_sign_of_valid_triangles(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj)
+              : IP::delaunay_sign(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj)};
 }
 
 Answer naive_answer(const Diamond& d) {

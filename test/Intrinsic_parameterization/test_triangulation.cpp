@@ -266,12 +266,46 @@ void check_delaunay_result(const Mesh& sm, const std::string& name) {
   }
   BOOST_TEST(non_delaunay == st.blocked);
   BOOST_TEST(ties == st.rounding_ties);
+  // the signs cached by the flipping (computed without the validity tests
+  // when every face is valid) are those of the free predicate
+  std::size_t sign_mismatches = 0;
+  for (auto e : tr.mesh().edges()) {
+    if (tr.is_border(e)) continue;
+    const Tr::Diamond d = tr.diamond(e);
+    if (tr.cached_delaunay_sign(e) != IP::delaunay_sign(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj))
+      ++sign_mismatches;
+  }
+  BOOST_TEST(sign_mismatches == 0u, name);
   check_simple_planar(tr);
   BOOST_TEST(std::abs(tr.total_area() - area0) <= 1e-11 * area0);
   BOOST_TEST_MESSAGE(name << ": F=" << sm.number_of_faces() << " flips=" << st.flips
                           << " blocked=" << st.blocked << " rounding ties=" << st.rounding_ties);
 }
 } // namespace
+
+// A zero-area face (collinear corners): the Delaunay signs of its edges are
+// zero (treated as Delaunay, never flipped), also through the cache, which
+// skips the validity tests only when every face is valid.
+BOOST_AUTO_TEST_CASE(delaunay_signs_next_to_a_degenerate_face) {
+  const Mesh sm = load<Mesh>(std::string(IP_TEST_DATA) + "/bad/degenerate_face.off");
+  Tr tr(sm);
+  BOOST_TEST_REQUIRE(tr.is_valid(), tr.error());
+  BOOST_TEST(!tr.has_valid_triangles());
+  std::size_t interior = 0;
+  for (auto e : tr.mesh().edges()) {
+    if (tr.is_border(e)) continue;
+    ++interior;
+    const Tr::Diamond d = tr.diamond(e);
+    const bool valid = IP::is_valid_triangle(d.l_ij, d.l_jk, d.l_ki) &&
+                       IP::is_valid_triangle(d.l_ij, d.l_lj, d.l_il);
+    BOOST_TEST(tr.cached_delaunay_sign(e) ==
+               IP::delaunay_sign(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj));
+    if (!valid) BOOST_TEST(tr.cached_delaunay_sign(e) == CGAL::ZERO);
+  }
+  BOOST_TEST(interior == 3u);
+  const IP::Delaunay_flip_statistics st = IP::make_planar_intrinsic_Delaunay(tr);
+  BOOST_TEST(st.flips == 0u);
+}
 
 BOOST_AUTO_TEST_CASE(planar_delaunay_on_repository_meshes) {
   for (const std::string& name : kRepoMeshes) check_delaunay_result(load<Mesh>(repo_mesh(name)), name);

@@ -135,6 +135,7 @@ public:
     m_on_border = other.m_on_border;
     m_degree = other.m_degree;
     m_delaunay = other.m_delaunay;
+    m_all_faces_valid = other.m_all_faces_valid;
     m_error = other.m_error;
     m_observers.clear(); // observers belong to one object
     return *this;
@@ -252,7 +253,10 @@ public:
   CGAL::Sign cached_delaunay_sign(edge_descriptor e) {
     if (e.idx() >= m_delaunay.size()) return compute_delaunay_sign(e); // invalid input
     signed char& c = m_delaunay[e.idx()];
-    if (c == unknown_sign) c = static_cast<signed char>(compute_delaunay_sign(e));
+    if (c == unknown_sign) {
+      if (m_all_faces_valid < 0) m_all_faces_valid = has_valid_triangles() ? 1 : 0;
+      c = static_cast<signed char>(compute_delaunay_sign(e));
+    }
     return static_cast<CGAL::Sign>(c);
   }
 
@@ -389,9 +393,11 @@ public:
 
 private:
   Flip_status check_flip_impl(const Diamond& d, double& new_length, bool test_convexity) const {
+    // The length (defined for any diamond) first: its arithmetic then runs
+    // while the adjacency walk waits for memory, instead of after it.
+    const double n = flipped_length(d);
     const Flip_status s = check_flip_before_length(d, test_convexity);
     if (s != Flip_status::OK) return s;
-    const double n = flipped_length(d); // (only for a diamond that passed the tests above)
     if (!flipped_triangles_are_valid(d, n)) return Flip_status::DEGENERATE_RESULT;
     new_length = n;
     return Flip_status::OK;
@@ -412,7 +418,10 @@ private:
   CGAL::Sign compute_delaunay_sign(edge_descriptor e) const {
     if (m_mesh.is_border(e)) return CGAL::POSITIVE;
     const Diamond d = diamond(e);
-    return CGAL::Intrinsic_parameterization::delaunay_sign(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj);
+    return m_all_faces_valid == 1
+               ? delaunay_sign_of_valid_triangles(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj)
+               : CGAL::Intrinsic_parameterization::delaunay_sign(d.l_ij, d.l_jk, d.l_ki, d.l_il,
+                                                                 d.l_lj);
   }
 
   template <class TriangleMesh, class VertexPointMap>
@@ -514,6 +523,11 @@ private:
   // cached `delaunay_sign()` per edge index, `unknown_sign` when not known
   std::vector<signed char> m_delaunay;
   static constexpr signed char unknown_sign = 2;
+  // Whether every face satisfies the strict triangle inequality (-1: not
+  // known yet; found by the first `cached_delaunay_sign()`). Flips keep it:
+  // they need a strictly convex diamond (two valid triangles) and make two
+  // valid ones (`check_flip()`), so Delaunay signs then skip that test.
+  signed char m_all_faces_valid = -1;
   std::string m_error;
   std::vector<Flip_observer*> m_observers;
 };

@@ -250,6 +250,29 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
                std::to_string(tr.number_of_vertices()) + " vertices";
   if (!st.error.empty()) return st;
   const std::size_t max_flips = options.max_flips ? options.max_flips : 20 * m.number_of_edges();
+  // With the Delaunay prefilter a triangulation without a non-Delaunay edge
+  // (e.g. the verification pass after planar Delaunay flipping) has no
+  // candidate: every visit would be skipped, and no flip can change that.
+  // One scan of the cached signs gives the same statistics.
+  if (options.delaunay_prefilter) {
+    std::size_t interior = 0;
+    bool any = false;
+    for (edge_descriptor e : m.edges()) {
+      if (m.is_border(e)) continue;
+      ++interior;
+      if (tr.cached_delaunay_sign(e) == CGAL::NEGATIVE) {
+        any = true;
+        break;
+      }
+    }
+    if (!any) {
+      // (the queue orders visit each edge once; the greedy order visits
+      // only edges in its heap, which stays empty)
+      if (options.order != Flip_order::Greedy) st.candidates = st.skipped_delaunay = interior;
+      st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return st;
+    }
+  }
 
   // Face energy cache (from the face's own halfedge, which a flip sets to
   // the new edge: entries stay bit-identical to a fresh evaluation). With the

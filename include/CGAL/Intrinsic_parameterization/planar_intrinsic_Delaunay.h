@@ -106,7 +106,9 @@ Delaunay_flip_statistics make_planar_intrinsic_Delaunay(Intrinsic_triangulation<
         break;
       }
       const typename Tr::Diamond f = Tr::flipped_diamond(d, new_length);
-      const CGAL::Sign fs = delaunay_sign(f.l_ij, f.l_jk, f.l_ki, f.l_il, f.l_lj);
+      // (both new triangles are valid: check_flip() tested them)
+      const CGAL::Sign fs =
+          delaunay_sign_of_valid_triangles(f.l_ij, f.l_jk, f.l_ki, f.l_il, f.l_lj);
       if (fs == CGAL::NEGATIVE) continue; // rounding tie
       const halfedge_descriptor h = tr.flip(d, new_length, fs);
       left[e.idx()] = 0; // Delaunay now (tested just above)

@@ -30,6 +30,7 @@
 #define CGAL_INTRINSIC_PARAMETERIZATION_PREDICATES_H
 
 #include <CGAL/config.h>
+#include <CGAL/assertions.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Exact_rational.h>
 #include <CGAL/FPU.h>
@@ -369,6 +370,21 @@ inline bool is_strictly_convex_diamond(double l_ij, double l_jk, double l_ki, do
   return internal::convex_at_i_and_j_exact(l_ij, l_jk, l_ki, l_il, l_lj);
 }
 
+/// `delaunay_sign()` (below) when both triangles are known to be valid
+/// (checked in debug builds), e.g. in a triangulation whose faces all are:
+/// the same sign without the two validity tests.
+inline CGAL::Sign delaunay_sign_of_valid_triangles(double l_ij, double l_jk, double l_ki,
+                                                   double l_il, double l_lj) {
+  CGAL_precondition(is_valid_triangle(l_ij, l_jk, l_ki) && is_valid_triangle(l_ij, l_lj, l_il));
+  const Uncertain<CGAL::Sign> s = internal::delaunay_sign_semi_static(l_ij, l_jk, l_ki, l_il, l_lj);
+  if (is_certain(s)) return get_certain(s);
+  const Uncertain<CGAL::Sign> n = internal::delaunay_sign_integer(l_ij, l_jk, l_ki, l_il, l_lj);
+  if (is_certain(n)) return get_certain(n);
+  const Uncertain<CGAL::Sign> r = internal::delaunay_sign_filter(l_ij, l_jk, l_ki, l_il, l_lj);
+  if (is_certain(r)) return get_certain(r);
+  return internal::delaunay_sign_exact(l_ij, l_jk, l_ki, l_il, l_lj);
+}
+
 /// Sign of cot α + cot β, where α is the angle at k in the triangle (i, j, k)
 /// and β the angle at l in (j, i, l); arguments as for
 /// `is_strictly_convex_diamond()`. `CGAL::ZERO` means that the four vertices
@@ -382,13 +398,7 @@ inline bool is_strictly_convex_diamond(double l_ij, double l_jk, double l_ki, do
 inline CGAL::Sign delaunay_sign(double l_ij, double l_jk, double l_ki, double l_il, double l_lj) {
   if (!is_valid_triangle(l_ij, l_jk, l_ki) || !is_valid_triangle(l_ij, l_lj, l_il))
     return CGAL::ZERO;
-  const Uncertain<CGAL::Sign> s = internal::delaunay_sign_semi_static(l_ij, l_jk, l_ki, l_il, l_lj);
-  if (is_certain(s)) return get_certain(s);
-  const Uncertain<CGAL::Sign> n = internal::delaunay_sign_integer(l_ij, l_jk, l_ki, l_il, l_lj);
-  if (is_certain(n)) return get_certain(n);
-  const Uncertain<CGAL::Sign> r = internal::delaunay_sign_filter(l_ij, l_jk, l_ki, l_il, l_lj);
-  if (is_certain(r)) return get_certain(r);
-  return internal::delaunay_sign_exact(l_ij, l_jk, l_ki, l_il, l_lj);
+  return delaunay_sign_of_valid_triangles(l_ij, l_jk, l_ki, l_il, l_lj);
 }
 
 /// Whether the edge ij is locally Delaunay (cot α + cot β ≥ 0), exactly;
