@@ -66,6 +66,20 @@ IP::Parameterization_result<> run(const Mesh& mesh, bool flips, IP::Parameteriza
   return IP::parameterize(copy, Energy(), uvm, opt);
 }
 
+// The reported energy, UV area and orientation counts are those of the
+// returned triangulation and UVs (parameterize() takes them from its last
+// position step when nothing changed after it), bit for bit.
+template <class Energy>
+void check_reported_values(const IP::Parameterization_result<>& r, const std::string& what) {
+  const IP::Energy_value e = IP::evaluate_energy(Energy(), *r.triangulation, r.uv);
+  const IP::Orientation_count oc = IP::count_inverted_triangles(*r.triangulation, r.uv);
+  BOOST_TEST(r.raw_energy == e.raw, what);
+  BOOST_TEST(r.uv_area == e.uv_area, what);
+  BOOST_TEST(r.energy == e.reported, what);
+  BOOST_TEST(r.inverted_triangles == oc.inverted, what);
+  BOOST_TEST(r.degenerate_uv_triangles == oc.degenerate, what);
+}
+
 // Checks one energy on every mesh: monotone records, planar simple result,
 // no inverted triangle created by flips, and energy <= baseline.
 template <class Energy>
@@ -78,6 +92,14 @@ void check_energy() {
     const IP::Parameterization_result<> alt = run<Energy>(mesh, true);
     BOOST_TEST_REQUIRE(alt.ok(), name << ": " << alt.message);
     check_records_monotone<Energy>(alt, name);
+    check_reported_values<Energy>(base, name + " baseline");
+    check_reported_values<Energy>(alt, name);
+    if (Energy::report_divided_by_uv_area) // UVs scaled to the surface area by default
+      for (const IP::Parameterization_result<>* r : {&base, &alt}) {
+        const double A = r->triangulation->total_area();
+        BOOST_TEST(std::abs(r->uv_area - A) <= 1e-9 * A,
+                   name << ": UV area " << r->uv_area << ", surface area " << A);
+      }
     ip_test::check_simple_planar(*alt.triangulation);
     BOOST_TEST(alt.inverted_triangles <= base.inverted_triangles,
                name << ": " << alt.inverted_triangles << " inverted vs " << base.inverted_triangles);

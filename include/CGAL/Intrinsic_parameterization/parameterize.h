@@ -22,6 +22,8 @@
 #include <CGAL/boost/graph/properties.h>
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -130,12 +132,14 @@ inline std::string parameterization_options_error(const Parameterization_options
 namespace internal {
 // Scales `uv` about its first vertex so that the UV area equals the surface
 // area (a similarity: the reported conformal energy does not change).
+// `uv_area`: the signed UV area of `uv` when known, NaN to compute it.
 template <class GeomTraits>
-void normalize_uv_area(const Intrinsic_triangulation<GeomTraits>& tr, UV_map& uv) {
-  const Energy_value e = evaluate_energy(Conformal_energy(), tr, uv);
+void normalize_uv_area(const Intrinsic_triangulation<GeomTraits>& tr, UV_map& uv,
+                       double uv_area = std::numeric_limits<double>::quiet_NaN()) {
+  if (std::isnan(uv_area)) uv_area = evaluate_energy(Conformal_energy(), tr, uv).uv_area;
   const double A = tr.total_area();
-  if (!(e.uv_area > 0) || !(A > 0) || uv.empty()) return;
-  const double s = std::sqrt(A / e.uv_area);
+  if (!(uv_area > 0) || !(A > 0) || uv.empty()) return;
+  const double s = std::sqrt(A / uv_area);
   const Eigen::Vector2d c = uv[0];
   for (Eigen::Vector2d& p : uv) p = c + s * (p - c);
 }
@@ -214,12 +218,32 @@ parameterize(Intrinsic_triangulation<GeomTraits>& tr, const DistortionEnergy& en
     res.seconds_total = std::chrono::duration<double>(Clock::now() - t0).count();
     return res;
   }
-  if (normalize_at_end) internal::normalize_uv_area(tr, uv);
-  const Energy_value ev = evaluate_energy(energy, tr, uv);
+  // The last position step measured energy and orientations of the final
+  // UVs on the final triangulation (nothing flips after it, see
+  // alternating_minimization()), with the same terms in the same order as
+  // evaluate_energy(): those values are taken, or for a rescaling the UV
+  // area.
+  const bool unchanged_since_last_step = last.ok() && !res.alternation.iterations.empty() &&
+                                         res.alternation.iterations.back().flip_pass.flips == 0;
+  Energy_value ev;
+  Orientation_count oc;
+  if (unchanged_since_last_step && !normalize_at_end) {
+    ev.raw = last.energy;
+    ev.uv_area = last.uv_area;
+    ev.reported = last.reported_energy;
+    oc.degenerate = last.degenerate_triangles;
+    oc.inverted = last.inverted_triangles - last.degenerate_triangles;
+  } else {
+    if (normalize_at_end)
+      internal::normalize_uv_area(
+          tr, uv,
+          unchanged_since_last_step ? last.uv_area : std::numeric_limits<double>::quiet_NaN());
+    ev = evaluate_energy(energy, tr, uv);
+    oc = count_inverted_triangles(tr, uv);
+  }
   res.raw_energy = ev.raw;
   res.uv_area = ev.uv_area;
   res.energy = ev.reported;
-  const Orientation_count oc = count_inverted_triangles(tr, uv);
   res.inverted_triangles = oc.inverted;
   res.degenerate_uv_triangles = oc.degenerate;
   if (DistortionEnergy::is_barrier && (oc.inverted > 0 || oc.degenerate > 0)) {

@@ -335,6 +335,8 @@ struct Optimizer_result {
   double seconds = 0;
   /// UV triangles that are not positively oriented at the result (exact test).
   std::size_t inverted_triangles = 0;
+  /// Of `inverted_triangles`, those with collinear UV corners (zero area).
+  std::size_t degenerate_triangles = 0;
   /// Raw energy at the start and after each iteration (iterative methods).
   std::vector<double> energy_history;
 

@@ -131,7 +131,9 @@ void finish_result(const DistortionEnergy& energy, const Intrinsic_triangulation
   r.energy = e.raw;
   r.uv_area = e.uv_area;
   r.reported_energy = e.reported;
-  r.inverted_triangles = count_inverted_triangles(tr, uv).not_positive();
+  const Orientation_count oc = count_inverted_triangles(tr, uv);
+  r.inverted_triangles = oc.not_positive();
+  r.degenerate_triangles = oc.degenerate;
   if (r.ok() && !std::isfinite(r.reported_energy))
     fail(r, Optimizer_status::NON_FINITE_ENERGY, "at the result");
   r.seconds = timer.seconds();
