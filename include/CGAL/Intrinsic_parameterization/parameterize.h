@@ -23,7 +23,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -132,11 +131,9 @@ inline std::string parameterization_options_error(const Parameterization_options
 namespace internal {
 // Scales `uv` about its first vertex so that the UV area equals the surface
 // area (a similarity: the reported conformal energy does not change).
-// `uv_area`: the signed UV area of `uv` when known, NaN to compute it.
+// `uv_area` is the signed UV area of `uv` (`Energy_value::uv_area`).
 template <class GeomTraits>
-void normalize_uv_area(const Intrinsic_triangulation<GeomTraits>& tr, UV_map& uv,
-                       double uv_area = std::numeric_limits<double>::quiet_NaN()) {
-  if (std::isnan(uv_area)) uv_area = evaluate_energy(Conformal_energy(), tr, uv).uv_area;
+void normalize_uv_area(const Intrinsic_triangulation<GeomTraits>& tr, UV_map& uv, double uv_area) {
   const double A = tr.total_area();
   if (!(uv_area > 0) || !(A > 0) || uv.empty()) return;
   const double s = std::sqrt(A / uv_area);
@@ -237,7 +234,7 @@ parameterize(Intrinsic_triangulation<GeomTraits>& tr, const DistortionEnergy& en
     if (normalize_at_end)
       internal::normalize_uv_area(
           tr, uv,
-          unchanged_since_last_step ? last.uv_area : std::numeric_limits<double>::quiet_NaN());
+          unchanged_since_last_step ? last.uv_area : evaluate_energy(energy, tr, uv).uv_area);
     ev = evaluate_energy(energy, tr, uv);
     oc = count_inverted_triangles(tr, uv);
   }
