@@ -65,6 +65,22 @@ inline void check_simple_planar(const Tr& tr) {
     if (a > b) std::swap(a, b);
     BOOST_TEST_REQUIRE(seen.insert({a, b}).second, "duplicate edge " << a << "-" << b);
   }
+  // are_adjacent() (a walk both ways around the vertex of lower degree) for
+  // every edge and every pair of vertices two edges apart
+  for (auto e : m.edges()) {
+    auto h = m.halfedge(e);
+    BOOST_TEST_REQUIRE(tr.are_adjacent(m.source(h), m.target(h)));
+    BOOST_TEST_REQUIRE(tr.are_adjacent(m.target(h), m.source(h)));
+  }
+  for (auto v : m.vertices())
+    for (auto n : CGAL::vertices_around_target(m.halfedge(v), m))
+      for (auto w : CGAL::vertices_around_target(m.halfedge(n), m)) {
+        if (w == v) continue;
+        const std::pair<std::size_t, std::size_t> p(std::min(v.idx(), w.idx()),
+                                                    std::max(v.idx(), w.idx()));
+        BOOST_TEST_REQUIRE(tr.are_adjacent(v, w) == (seen.count(p) == 1),
+                           "are_adjacent(" << v.idx() << ", " << w.idx() << ")");
+      }
   for (auto v : m.vertices()) {
     const std::size_t deg = m.degree(v);
     BOOST_TEST_REQUIRE(deg == tr.degree(v));

@@ -20,6 +20,7 @@
 #include <filesystem>
 
 #include <cmath>
+#include <deque>
 #include <random>
 #include <set>
 #include <string>
@@ -239,10 +240,68 @@ BOOST_AUTO_TEST_CASE(triangulation_is_a_face_graph) {
 }
 
 namespace {
+// The FIFO Lawson flipping that make_planar_intrinsic_Delaunay() documents,
+// written plainly (every interior edge queued in index order, then the four
+// outer edges of each flip, blocked edges swept back in): the library's
+// version must make the same flips in the same order.
+IP::Delaunay_flip_statistics reference_delaunay(Tr& tr) {
+  const auto& m = tr.mesh();
+  IP::Delaunay_flip_statistics st;
+  std::deque<Tr::edge_descriptor> q;
+  std::vector<char> in_q(m.number_of_edges(), 0);
+  auto push = [&](Tr::edge_descriptor e) {
+    if (!in_q[e.idx()] && !m.is_border(e)) {
+      in_q[e.idx()] = 1;
+      q.push_back(e);
+    }
+  };
+  for (auto e : m.edges())
+    push(e);
+  for (;;) {
+    std::vector<Tr::edge_descriptor> blocked;
+    while (!q.empty()) {
+      const Tr::edge_descriptor e = q.front();
+      q.pop_front();
+      in_q[e.idx()] = 0;
+      ++st.candidates;
+      if (tr.delaunay_sign(e) != CGAL::NEGATIVE) continue;
+      if (tr.check_flip(e) != IP::Flip_status::OK) {
+        blocked.push_back(e);
+        continue;
+      }
+      const Tr::Diamond d = tr.diamond(e);
+      const Tr::Diamond f = Tr::flipped_diamond(d, Tr::flipped_length(d));
+      if (IP::delaunay_sign(f.l_ij, f.l_jk, f.l_ki, f.l_il, f.l_lj) == CGAL::NEGATIVE) continue;
+      const Tr::halfedge_descriptor h = tr.flip(e);
+      ++st.flips;
+      for (auto g : {m.next(h), m.prev(h), m.next(m.opposite(h)), m.prev(m.opposite(h))})
+        push(m.edge(g));
+    }
+    bool again = false;
+    for (auto e : blocked)
+      if (tr.delaunay_sign(e) == CGAL::NEGATIVE && tr.check_flip(e) == IP::Flip_status::OK) {
+        push(e);
+        again = true;
+      }
+    if (!again) return st;
+  }
+}
+
 void check_delaunay_result(const Mesh& sm, const std::string& name) {
   Tr tr(sm);
   BOOST_TEST_REQUIRE(tr.is_valid(), name << ": " << tr.error());
   const double area0 = tr.total_area();
+  {
+    Tr ref(sm), lib(sm);
+    const IP::Delaunay_flip_statistics r = reference_delaunay(ref);
+    const IP::Delaunay_flip_statistics l = IP::make_planar_intrinsic_Delaunay(lib);
+    BOOST_TEST(l.flips == r.flips, name);
+    BOOST_TEST(l.candidates == r.candidates, name);
+    std::size_t differ = 0;
+    for (auto h : ref.mesh().halfedges())
+      differ += ref.mesh().target(h) != lib.mesh().target(h) || ref.length(h) != lib.length(h);
+    BOOST_TEST(differ == 0u, name << ": the same flips as the reference, in the same order");
+  }
   const IP::Delaunay_flip_statistics st = IP::make_planar_intrinsic_Delaunay(tr);
   BOOST_TEST(!st.hit_flip_limit);
   std::size_t non_delaunay = 0, ties = 0;

@@ -259,7 +259,6 @@ public:
     }
     return static_cast<CGAL::Sign>(c);
   }
-
   /// Whether `e` may be flipped so that the triangulation stays a simple,
   /// planar triangulation of the same disk: interior edge, exact strict
   /// intrinsic convexity, `k != l`, `kl` not already an edge, interior
@@ -302,17 +301,23 @@ public:
   }
 
   /// Whether `u` and `v` are joined by an edge (walks around the one of
-  /// lower degree).
+  /// lower degree, both ways at once from its first halfedge until the two
+  /// walks meet: the walk is a chain of dependent loads, and two chains of
+  /// half the length overlap their memory waits).
   bool are_adjacent(vertex_descriptor u, vertex_descriptor v) const {
     if (m_degree[v.idx()] < m_degree[u.idx()]) std::swap(u, v);
-    if (m_degree[u.idx()] == 0) return false; // isolated vertex
-    const halfedge_descriptor start = m_mesh.halfedge(u); // ends at u
-    halfedge_descriptor h = start;
-    do {
-      if (m_mesh.source(h) == v) return true;
-      h = m_mesh.opposite(m_mesh.next(h));
-    } while (h != start);
-    return false;
+    const std::size_t d = m_degree[u.idx()];           // = halfedges ending at u
+    if (d == 0) return false;                          // isolated vertex
+    halfedge_descriptor a = m_mesh.halfedge(u), b = a; // end at u
+    if (m_mesh.source(a) == v) return true;
+    // positions 1, 2, ... counterclockwise for a, d - 1, d - 2, ... for b
+    std::size_t pa = 1, pb = d - 1;
+    for (; pa < pb; ++pa, --pb) {
+      a = m_mesh.opposite(m_mesh.next(a));
+      b = m_mesh.prev(m_mesh.opposite(b));
+      if (m_mesh.source(a) == v || m_mesh.source(b) == v) return true;
+    }
+    return pa == pb && m_mesh.source(m_mesh.opposite(m_mesh.next(a))) == v;
   }
 
   /// Length the edge would have after a flip (precondition: strictly convex diamond).
