@@ -108,6 +108,7 @@ foreach(case
     "non_manifold_edge.off;NON_MANIFOLD_EDGE: edge \\(4,5\\)"
     "multiple_boundaries.off;MULTIPLE_BOUNDARIES"
     "nonzero_genus.off;NONZERO_GENUS"
+    "disk_and_torus.off;MULTIPLE_COMPONENTS"
     "no_boundary.off;NO_BOUNDARY"
     "degenerate_face.off;DEGENERATE_FACE: face 2"
     "zero_length_edge.off;ZERO_LENGTH_EDGE: edge \\(2,4\\)"

@@ -436,6 +436,30 @@ BOOST_AUTO_TEST_CASE(arap_on_a_planar_mesh_flips_nothing) {
   BOOST_TEST(r.alternation.iterations.size() == 1u);
 }
 
+// A disk plus a closed torus passes the boundary-loop and Euler tests of a
+// disk: parameterize() refuses it by its component count, for every energy
+// and both starts, instead of returning a map of the disk with the torus
+// anywhere.
+BOOST_AUTO_TEST_CASE(two_components_are_refused) {
+  const Mesh mesh = ip_test::load(std::string(IP_TEST_DATA) + "/bad/disk_and_torus.off");
+  auto check = [&](const auto& energy) {
+    for (const IP::Initial_triangulation init :
+         {IP::Initial_triangulation::Input, IP::Initial_triangulation::Delaunay}) {
+      Tr tr(mesh);
+      IP::Parameterization_options o;
+      o.alternation.initial = init;
+      const auto r = IP::parameterize(tr, energy, IP::UV_map(), o);
+      BOOST_TEST(!r.ok());
+      BOOST_TEST(r.message.find("2 connected components (vertex 9 ") != std::string::npos,
+                 r.message);
+    }
+  };
+  check(IP::Harmonic_energy());
+  check(IP::Conformal_energy());
+  check(IP::ARAP_energy());
+  check(IP::Symmetric_Dirichlet_energy());
+}
+
 // The CGAL entry point: Intrinsic_parameterizer_3 through
 // Surface_mesh_parameterization::parameterize() gives parameterize()'s UVs
 // (same options, deterministic), and its errors name the problem.

@@ -828,6 +828,28 @@ BOOST_AUTO_TEST_CASE(bad_input_reports_errors) {
       BOOST_TEST(x.message.find("genus 1") != std::string::npos, x.message);
     }
   }
+  // a disk and a closed torus: one boundary loop and V - E + F = 1 like a
+  // disk, but the torus has no boundary to pin (the direct solvers returned
+  // "ok" with an arbitrary torus map before the component count was checked)
+  {
+    const Tr t(load(bad + "disk_and_torus.off"));
+    BOOST_TEST_REQUIRE(t.is_valid());
+    BOOST_TEST(t.number_of_connected_components() == 2u);
+    std::vector<IP::Optimizer_result> results;
+    IP::UV_map u;
+    results.push_back(IP::harmonic_map(t, u));
+    results.push_back(IP::conformal_map(t, u));
+    results.push_back(IP::tutte_embedding(t, u));
+    u.clear();
+    results.push_back(IP::minimize_symmetric_dirichlet(t, u));
+    u.clear();
+    results.push_back(IP::arap_local_global(t, u));
+    for (const IP::Optimizer_result& x : results) {
+      BOOST_TEST(x.status == IP::Optimizer_status::INVALID_TRIANGULATION);
+      BOOST_TEST(x.message.find("2 connected components (vertex 9 ") != std::string::npos,
+                 x.message);
+    }
+  }
   // a non-finite coordinate: the triangulation itself is invalid, naming the edge
   {
     const Tr t(load(bad + "non_finite_coordinate.ply"));

@@ -354,6 +354,8 @@ BOOST_AUTO_TEST_CASE(bad_files_give_their_code_and_name_the_element) {
        {"2 boundary loops", "through vertex"},
        true},
       {"nonzero_genus.off", C::NONZERO_GENUS, {"genus 1", "= -1"}, true},
+      // a disk and a closed torus: one boundary loop and V - E + F = 1, as a disk
+      {"disk_and_torus.off", C::MULTIPLE_COMPONENTS, {"2 connected components"}, true},
       {"zero_length_edge.off", C::ZERO_LENGTH_EDGE, {"edge (2,4)", "vertices 2 and 4"}, true},
       {"degenerate_face.off", C::DEGENERATE_FACE, {"face 2 (vertices 0 2 1)", "zero area"}, true},
   };

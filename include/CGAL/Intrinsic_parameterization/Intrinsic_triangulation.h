@@ -27,6 +27,8 @@
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/squared_distance_3.h>
 
+#include <boost/pending/disjoint_sets.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -136,6 +138,7 @@ public:
     m_degree = other.m_degree;
     m_delaunay = other.m_delaunay;
     m_all_faces_valid = other.m_all_faces_valid;
+    m_components = other.m_components;
     m_error = other.m_error;
     m_observers.clear(); // observers belong to one object
     return *this;
@@ -156,6 +159,10 @@ public:
   double length(halfedge_descriptor h) const { return m_length[m_mesh.edge(h)]; }
 
   bool is_border(edge_descriptor e) const { return m_mesh.is_border(e); }
+  /// Number of connected components (of the vertices used by faces; flips
+  /// never change it). The optimizers need 1: a component without the
+  /// boundary loop, or without pinned vertices, has no defined map.
+  std::size_t number_of_connected_components() const { return m_components; }
   bool is_border(vertex_descriptor v) const { return m_on_border[v.idx()]; }
   std::size_t degree(vertex_descriptor v) const { return m_degree[v.idx()]; }
 
@@ -519,6 +526,18 @@ private:
       ++m_degree[t];
       if (m_mesh.is_border(h)) m_on_border[t] = true;
     }
+    // connected components of the vertices used by faces (Boost's union-find
+    // over the edges); flips never change them
+    std::vector<std::size_t> rank(nv, 0), parent(nv);
+    boost::disjoint_sets<std::size_t*, std::size_t*> sets(rank.data(), parent.data());
+    for (std::size_t v = 0; v < nv; ++v)
+      sets.make_set(v);
+    for (edge_descriptor e : m_mesh.edges())
+      sets.union_set(std::size_t(m_mesh.source(m_mesh.halfedge(e)).idx()),
+                     std::size_t(m_mesh.target(m_mesh.halfedge(e)).idx()));
+    m_components = 0;
+    for (std::size_t v = 0; v < nv; ++v)
+      if (m_degree[v] > 0 && sets.find_set(v) == v) ++m_components;
   }
 
   Triangle_mesh m_mesh;
@@ -533,6 +552,7 @@ private:
   // they need a strictly convex diamond (two valid triangles) and make two
   // valid ones (`check_flip()`), so Delaunay signs then skip that test.
   signed char m_all_faces_valid = -1;
+  std::size_t m_components = 0;
   std::string m_error;
   std::vector<Flip_observer*> m_observers;
 };

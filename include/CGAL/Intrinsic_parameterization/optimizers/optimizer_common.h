@@ -21,6 +21,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <chrono>
 #include <cstddef>
 #include <iostream>
@@ -53,8 +54,35 @@ inline bool fail(Optimizer_result& r, Optimizer_status s, const std::string& det
   return false;
 }
 
+/// Why a triangulation with several connected components cannot be
+/// parameterized, naming the first vertex outside the component of vertex 0
+/// (a breadth-first search, on this failure path only).
+template <class GT>
+std::string components_message(const Intrinsic_triangulation<GT>& tr) {
+  const auto& m = tr.mesh();
+  std::vector<char> reached(tr.number_of_vertices(), 0);
+  std::vector<typename Intrinsic_triangulation<GT>::vertex_descriptor> stack(1, tr.vertex(0));
+  reached[0] = 1;
+  while (!stack.empty()) {
+    const auto v = stack.back();
+    stack.pop_back();
+    for (auto w : CGAL::vertices_around_target(m.halfedge(v), m))
+      if (!reached[w.idx()]) {
+        reached[w.idx()] = 1;
+        stack.push_back(w);
+      }
+  }
+  const std::size_t outside =
+      static_cast<std::size_t>(std::find(reached.begin(), reached.end(), 0) - reached.begin());
+  return "the triangulation has " + std::to_string(tr.number_of_connected_components()) +
+         " connected components (vertex " + std::to_string(outside) +
+         " is not connected to vertex 0); parameterize one at a time (e.g. after "
+         "Polygon_mesh_processing::keep_largest_connected_components())";
+}
+
 /// The options are in range (`optimizer_options_error()`) and the
-/// triangulation is usable: valid, nonempty, no removed elements.
+/// triangulation is usable: valid, nonempty, no removed elements, every
+/// vertex in a face, one connected component.
 template <class GT>
 bool check_triangulation(const Intrinsic_triangulation<GT>& tr, const Optimizer_options& options,
                          Optimizer_result& r) {
@@ -70,6 +98,8 @@ bool check_triangulation(const Intrinsic_triangulation<GT>& tr, const Optimizer_
     if (tr.mesh().halfedge(v) == tr.mesh().null_halfedge() || tr.degree(v) == 0)
       return fail(r, Optimizer_status::INVALID_TRIANGULATION,
                   "vertex " + std::to_string(v.idx()) + " is used by no face");
+  if (tr.number_of_connected_components() != 1)
+    return fail(r, Optimizer_status::INVALID_TRIANGULATION, components_message(tr));
   return true;
 }
 
