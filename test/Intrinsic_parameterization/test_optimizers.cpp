@@ -808,11 +808,8 @@ BOOST_AUTO_TEST_CASE(bad_input_reports_errors) {
     BOOST_TEST(r.status == IP::Optimizer_status::INVALID_TRIANGULATION);
     BOOST_TEST(r.message.find("vertex 58") != std::string::npos);
   }
-  // one boundary loop but genus 1 (a torus with a hole): every map to the
-  // plane folds, so each optimizer refuses it instead of returning one
-  {
-    const Tr t(load(bad + "nonzero_genus.off"));
-    BOOST_TEST_REQUIRE(t.is_valid());
+  // each optimizer from its own start (what a refusal test needs)
+  auto run_every_optimizer = [](const Tr& t) {
     std::vector<IP::Optimizer_result> results;
     IP::UV_map u;
     results.push_back(IP::harmonic_map(t, u));
@@ -822,7 +819,14 @@ BOOST_AUTO_TEST_CASE(bad_input_reports_errors) {
     results.push_back(IP::minimize_symmetric_dirichlet(t, u));
     u.clear();
     results.push_back(IP::arap_local_global(t, u));
-    for (const IP::Optimizer_result& x : results) {
+    return results;
+  };
+  // one boundary loop but genus 1 (a torus with a hole): every map to the
+  // plane folds, so each optimizer refuses it instead of returning one
+  {
+    const Tr t(load(bad + "nonzero_genus.off"));
+    BOOST_TEST_REQUIRE(t.is_valid());
+    for (const IP::Optimizer_result& x : run_every_optimizer(t)) {
       BOOST_TEST(x.status == IP::Optimizer_status::INVALID_TRIANGULATION);
       BOOST_TEST(x.message.find("not a topological disk") != std::string::npos, x.message);
       BOOST_TEST(x.message.find("genus 1") != std::string::npos, x.message);
@@ -835,16 +839,7 @@ BOOST_AUTO_TEST_CASE(bad_input_reports_errors) {
     const Tr t(load(bad + "disk_and_torus.off"));
     BOOST_TEST_REQUIRE(t.is_valid());
     BOOST_TEST(t.number_of_connected_components() == 2u);
-    std::vector<IP::Optimizer_result> results;
-    IP::UV_map u;
-    results.push_back(IP::harmonic_map(t, u));
-    results.push_back(IP::conformal_map(t, u));
-    results.push_back(IP::tutte_embedding(t, u));
-    u.clear();
-    results.push_back(IP::minimize_symmetric_dirichlet(t, u));
-    u.clear();
-    results.push_back(IP::arap_local_global(t, u));
-    for (const IP::Optimizer_result& x : results) {
+    for (const IP::Optimizer_result& x : run_every_optimizer(t)) {
       BOOST_TEST(x.status == IP::Optimizer_status::INVALID_TRIANGULATION);
       BOOST_TEST(x.message.find("2 connected components (vertex 9 ") != std::string::npos,
                  x.message);
