@@ -194,17 +194,30 @@ Validation_result check_polygon_soup(const std::vector<Point>& points,
       return make_failure(Validation_code::NON_FINITE_COORDINATE, os.str());
     }
 
-  // All edge uses, grouped by undirected edge (a sorted vector: faster and
-  // more predictable than a hash map on large soups).
-  std::vector<Soup_edge_use> uses;
-  for (std::size_t f = 0; f < nf; ++f) {
-    const Soup_polygon& p = polygons[f];
-    for (std::size_t k = 0; k < p.size(); ++k) {
-      const std::size_t i = p[k], j = p[(k + 1) % p.size()];
-      uses.push_back(Soup_edge_use{(std::min)(i, j), (std::max)(i, j), f, k, i < j});
+  // All edge uses, grouped by undirected edge: sorted by (a, b, face,
+  // corner), made by a counting sort on a (`first_use[a]` starts the uses
+  // of lower endpoint a) followed by a sort of each small group. Faster and
+  // more predictable than a hash map, and than one sort of everything.
+  std::vector<std::size_t> first_use(nv + 1, 0);
+  for (const Soup_polygon& p : polygons)
+    for (std::size_t k = 0; k < p.size(); ++k)
+      ++first_use[(std::min)(p[k], p[(k + 1) % p.size()]) + 1];
+  std::partial_sum(first_use.begin(), first_use.end(), first_use.begin());
+  std::vector<Soup_edge_use> uses(first_use[nv]);
+  {
+    std::vector<std::size_t> fill(first_use.begin(), first_use.end() - 1);
+    for (std::size_t f = 0; f < nf; ++f) {
+      const Soup_polygon& p = polygons[f];
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        const std::size_t i = p[k], j = p[(k + 1) % p.size()];
+        uses[fill[(std::min)(i, j)]++] =
+            Soup_edge_use{(std::min)(i, j), (std::max)(i, j), f, k, i < j};
+      }
     }
   }
-  std::sort(uses.begin(), uses.end());
+  for (std::size_t a = 0; a < nv; ++a)
+    std::sort(uses.begin() + std::ptrdiff_t(first_use[a]),
+              uses.begin() + std::ptrdiff_t(first_use[a + 1]));
   auto group_end = [&](std::size_t g) {
     std::size_t e = g + 1;
     while (e < uses.size() && uses[e].a == uses[g].a && uses[e].b == uses[g].b)
@@ -251,9 +264,12 @@ Validation_result check_polygon_soup(const std::vector<Point>& points,
 
   // the other face on the edge {i, j}, or nf if it is a border edge
   auto other_face = [&](std::size_t i, std::size_t j, std::size_t f) {
-    Soup_edge_use key{(std::min)(i, j), (std::max)(i, j), 0, 0, false};
-    const std::size_t g =
-        static_cast<std::size_t>(std::lower_bound(uses.begin(), uses.end(), key) - uses.begin());
+    const std::size_t a = (std::min)(i, j);
+    const Soup_edge_use key{a, (std::max)(i, j), 0, 0, false};
+    const std::size_t g = static_cast<std::size_t>(
+        std::lower_bound(uses.begin() + std::ptrdiff_t(first_use[a]),
+                         uses.begin() + std::ptrdiff_t(first_use[a + 1]), key) -
+        uses.begin());
     if (group_end(g) - g != 2) return nf;
     return uses[g].face == f ? uses[g + 1].face : uses[g].face;
   };
