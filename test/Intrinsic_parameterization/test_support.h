@@ -64,14 +64,11 @@ inline void check_simple_planar(const Tr& tr) {
     BOOST_TEST_REQUIRE(a != b, "self-loop at vertex " << a);
     if (a > b) std::swap(a, b);
     BOOST_TEST_REQUIRE(seen.insert({a, b}).second, "duplicate edge " << a << "-" << b);
-  }
-  // are_adjacent() (a walk both ways around the vertex of lower degree) for
-  // every edge and every pair of vertices two edges apart
-  for (auto e : m.edges()) {
-    auto h = m.halfedge(e);
     BOOST_TEST_REQUIRE(tr.are_adjacent(m.source(h), m.target(h)));
     BOOST_TEST_REQUIRE(tr.are_adjacent(m.target(h), m.source(h)));
   }
+  // are_adjacent() (a walk both ways around the vertex of lower degree) for
+  // every pair of vertices two edges apart (the edges: above)
   for (auto v : m.vertices())
     for (auto n : CGAL::vertices_around_target(m.halfedge(v), m))
       for (auto w : CGAL::vertices_around_target(m.halfedge(n), m)) {

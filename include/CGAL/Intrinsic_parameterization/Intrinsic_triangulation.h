@@ -159,12 +159,12 @@ public:
   double length(halfedge_descriptor h) const { return m_length[m_mesh.edge(h)]; }
 
   bool is_border(edge_descriptor e) const { return m_mesh.is_border(e); }
+  bool is_border(vertex_descriptor v) const { return m_on_border[v.idx()]; }
+  std::size_t degree(vertex_descriptor v) const { return m_degree[v.idx()]; }
   /// Number of connected components (of the vertices used by faces; flips
   /// never change it). The optimizers need 1: a component without the
   /// boundary loop, or without pinned vertices, has no defined map.
   std::size_t number_of_connected_components() const { return m_components; }
-  bool is_border(vertex_descriptor v) const { return m_on_border[v.idx()]; }
-  std::size_t degree(vertex_descriptor v) const { return m_degree[v.idx()]; }
 
   /// Lengths (|h|, |next(h)|, |next(next(h))|) of the face of `h`.
   std::array<double, 3> face_lengths(halfedge_descriptor h) const {
@@ -266,6 +266,7 @@ public:
     }
     return static_cast<CGAL::Sign>(c);
   }
+
   /// Whether `e` may be flipped so that the triangulation stays a simple,
   /// planar triangulation of the same disk: interior edge, exact strict
   /// intrinsic convexity, `k != l`, `kl` not already an edge, interior
