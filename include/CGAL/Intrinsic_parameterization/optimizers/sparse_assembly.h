@@ -22,6 +22,7 @@
 #include <CGAL/assertions.h>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -46,43 +47,61 @@ class Face_matrix_assembler {
     m_free = free_index;
     const std::size_t nv = free_index.size() / D;
     const std::size_t nf = faces.size();
+    // The corners of the faces, read in the random order of the vertex rings
+    // below: a compact copy (12 instead of 56 bytes a face) stays in cache.
+    m_face_vertices.resize(nf);
+    for (std::size_t fi = 0; fi < nf; ++fi)
+      m_face_vertices[fi] = faces[fi].v;
     // the corners (3 * face + k) around each vertex, in compressed rows
     m_corner_start.assign(nv + 1, 0);
-    for (const Face_data& f : faces)
+    for (const std::array<int, 3>& f : m_face_vertices)
       for (int k = 0; k < 3; ++k)
-        ++m_corner_start[f.v[k] + 1];
+        ++m_corner_start[f[k] + 1];
     for (std::size_t v = 0; v < nv; ++v)
       m_corner_start[v + 1] += m_corner_start[v];
     m_corners.resize(3 * nf);
     m_cursor.assign(m_corner_start.begin(), m_corner_start.end() - 1);
     for (std::size_t fi = 0; fi < nf; ++fi)
       for (int k = 0; k < 3; ++k)
-        m_corners[m_cursor[faces[fi].v[k]]++] = static_cast<int>(3 * fi + k);
-    // the neighbours of each vertex, itself included, sorted
+        m_corners[m_cursor[m_face_vertices[fi][k]]++] = static_cast<int>(3 * fi + k);
+    // the neighbours of each vertex, itself included: collected around it
+    // without a branch (a corner's vertices are all written, and kept by
+    // counting those not seen yet; a corner adds at most its two others),
+    // then sorted by a transposition: the relation is symmetric, so appending
+    // w to its neighbours' lists in increasing order of w sorts every list
+    // (half the time of a small sort per vertex)
     m_mark.assign(nv, -1);
-    m_neighbours.clear();
+    m_unsorted.resize(nv + 6 * nf + 1);
     m_neighbour_start.resize(nv + 1);
+    m_neighbour_start[0] = 0;
+    int* list = m_unsorted.data();
+    int listed = 0;
+    for (std::size_t w = 0; w < nv; ++w) {
+      const int wi = static_cast<int>(w);
+      m_mark[w] = wi;
+      list[listed++] = wi;
+      for (int c = m_corner_start[w]; c < m_corner_start[w + 1]; ++c)
+        for (int u : m_face_vertices[m_corners[c] / 3]) {
+          list[listed] = u;
+          listed += m_mark[u] != wi;
+          m_mark[u] = wi;
+        }
+      m_neighbour_start[w + 1] = listed;
+    }
+    m_neighbours.resize(static_cast<std::size_t>(listed));
+    m_cursor.assign(m_neighbour_start.begin(), m_neighbour_start.end() - 1);
+    for (std::size_t w = 0; w < nv; ++w)
+      for (int k = m_neighbour_start[w]; k < m_neighbour_start[w + 1]; ++k)
+        m_neighbours[m_cursor[m_unsorted[k]]++] = static_cast<int>(w);
     std::size_t nnz = 0;
     for (std::size_t w = 0; w < nv; ++w) {
-      const std::size_t first = m_neighbours.size();
-      m_neighbour_start[w] = static_cast<int>(first);
-      m_mark[w] = static_cast<int>(w);
-      m_neighbours.push_back(static_cast<int>(w));
-      for (int c = m_corner_start[w]; c < m_corner_start[w + 1]; ++c)
-        for (int u : faces[m_corners[c] / 3].v)
-          if (m_mark[u] != static_cast<int>(w)) {
-            m_mark[u] = static_cast<int>(w);
-            m_neighbours.push_back(u);
-          }
-      std::sort(m_neighbours.begin() + first, m_neighbours.end());
       std::size_t free_rows = 0;
-      for (std::size_t k = first; k < m_neighbours.size(); ++k)
+      for (int k = m_neighbour_start[w]; k < m_neighbour_start[w + 1]; ++k)
         for (int c2 = 0; c2 < D; ++c2)
           free_rows += free_index[D * m_neighbours[k] + c2] >= 0;
       for (int c = 0; c < D; ++c)
         nnz += free_index[D * w + c] >= 0 ? free_rows : 0;
     }
-    m_neighbour_start[nv] = static_cast<int>(m_neighbours.size());
     m_matrix = Sparse_matrix(n_free, n_free);
     m_matrix.resizeNonZeros(static_cast<Eigen::Index>(nnz));
     int* outer = m_matrix.outerIndexPtr();
@@ -109,7 +128,7 @@ class Face_matrix_assembler {
           const int b = D * (m_corners[cc] % 3) + c;
           int* s = &m_scatter[fi * N * N + b * N];
           for (int a = 0; a < N; ++a) {
-            const int dof = D * faces[fi].v[a / D] + a % D;
+            const int dof = D * m_face_vertices[fi][a / D] + a % D;
             if (free_index[dof] >= 0) s[a] = m_position[dof];
           }
         }
@@ -173,8 +192,9 @@ class Face_matrix_assembler {
   std::vector<int> m_scatter;
   std::vector<int> m_diagonal;
   // initialize()'s buffers
-  std::vector<int> m_corner_start, m_corners, m_cursor, m_mark, m_neighbour_start, m_neighbours,
-      m_position;
+  std::vector<std::array<int, 3>> m_face_vertices;
+  std::vector<int> m_corner_start, m_corners, m_cursor, m_mark, m_neighbour_start, m_unsorted,
+      m_neighbours, m_position;
 };
 
 /// Scalar gradient operator of a rest triangle: the row vector grad(w) =
