@@ -440,6 +440,114 @@ BOOST_AUTO_TEST_CASE(good_files_load_preserving_vertex_order) {
   }
 }
 
+namespace {
+
+// read_plain_OFF() either declines `path` (false, nothing read) or gives
+// exactly the soup of CGAL::IO::read_polygon_soup(): the same polygons and
+// bit-identical coordinates (signs of zeros included). Returns whether the
+// fast path took the file.
+bool check_plain_OFF_against_CGAL(const std::string& path) {
+  std::vector<IP::internal::Soup_point> fast_points, cgal_points;
+  std::vector<IP::internal::Soup_polygon> fast_polygons, cgal_polygons;
+  const bool fast = IP::internal::read_plain_OFF(path, fast_points, fast_polygons);
+  if (!fast) {
+    BOOST_CHECK_MESSAGE(fast_points.empty() && fast_polygons.empty(),
+                        path << ": declined, but left data behind");
+    return false;
+  }
+  Output_capture capture;
+  const bool cgal = CGAL::IO::read_polygon_soup(path, cgal_points, cgal_polygons,
+                                                CGAL::parameters::verbose(false));
+  capture.restore();
+  BOOST_CHECK_MESSAGE(cgal, path << ": read by the fast path, rejected by CGAL");
+  BOOST_CHECK_MESSAGE(fast_polygons == cgal_polygons, path << ": different polygons");
+  bool same = fast_points.size() == cgal_points.size();
+  for (std::size_t i = 0; same && i < fast_points.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      same = same && fast_points[i][c] == cgal_points[i][c] &&
+             std::signbit(fast_points[i][c]) == std::signbit(cgal_points[i][c]);
+  BOOST_CHECK_MESSAGE(same, path << ": different points");
+  return true;
+}
+
+std::string write_test_file(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "ip_test_plain_off";
+  fs::create_directories(dir);
+  const std::string path = (dir / name).string();
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+} // namespace
+
+// The fast OFF reader on every OFF file of the repository, and on files that
+// probe its subset: those it takes must give CGAL's soup, the others are
+// left to CGAL (whose results, errors included, the other tests check).
+BOOST_AUTO_TEST_CASE(plain_OFF_reader_gives_CGALs_soup) {
+  std::size_t taken = 0, files = 0;
+  for (const char* sub : {"/good", "/bad", "/meshes"})
+    for (const fs::directory_entry& e : fs::directory_iterator(std::string(IP_TEST_DATA) + sub))
+      if (e.path().extension() == ".off") {
+        ++files;
+        taken += check_plain_OFF_against_CGAL(e.path().string());
+      }
+  BOOST_CHECK_GE(taken, 15u); // (the unreadable and empty ones are declined)
+  BOOST_TEST_MESSAGE(taken << " of " << files << " repository OFF files taken by the fast path");
+
+  const std::string faces = "3 0 1 2\n3 0 2 3\n";
+  const std::string square = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
+  // taken: blanks, CR LF, blank lines, counts on the header line, no final
+  // line break, exponents, signed zeros, a subnormal, 17 significant digits,
+  // a quad
+  const std::vector<std::pair<std::string, std::string>> taken_cases = {
+      {"plain", "OFF\n4 2 0\n" + square + faces},
+      {"crlf", "OFF\r\n4 2 0\r\n0 0 0\r\n1 0 0\r\n1 1 0\r\n0 1 0\r\n3 0 1 2\r\n3 0 2 3\r\n"},
+      {"blanks", "OFF  \n\n 4\t2  0 \n\n0 0 0\n  1 0 0\t\n1 1 0\n\n0 1 0\n3 0 1 2\n\n3  0 2 3\n\n"},
+      {"counts_on_header", "OFF 4 2 0\n" + square + faces},
+      {"no_final_newline", "OFF\n4 2 0\n" + square + "3 0 1 2\n3 0 2 3"},
+      {"numbers", "OFF\n4 2 0\n-0 0.0 -0.0\n1e0 1E-3 .5\n4.9406564584124654e-324 "
+                  "0.30000000000000004 -1.7976931348623157e308\n0.1 0.2 0.3\n" +
+                      faces},
+      {"quad", "OFF\n4 1 0\n" + square + "4 0 1 2 3\n"}};
+  for (const auto& c : taken_cases)
+    BOOST_CHECK_MESSAGE(check_plain_OFF_against_CGAL(write_test_file(c.first + ".off", c.second)),
+                        c.first << ": declined by the fast path");
+  // declined: anything outside the plain subset
+  const std::vector<std::pair<std::string, std::string>> declined_cases = {
+      {"comment", "OFF\n# a comment\n4 2 0\n" + square + faces},
+      {"trailing_comment", "OFF\n4 2 0\n" + square + faces + "# end\n"},
+      {"coff", "COFF\n4 2 0\n" + square + faces},
+      {"noff", "NOFF\n4 2 0\n" + square + faces},
+      {"offx", "OFFX\n4 2 0\n" + square + faces},
+      {"binary", "OFF BINARY\n4 2 0\n" + square + faces},
+      {"leading_blank", "\nOFF\n4 2 0\n" + square + faces},
+      {"four_coordinates", "OFF\n4 2 0\n0 0 0 1\n1 0 0\n1 1 0\n0 1 0\n" + faces},
+      {"two_coordinates", "OFF\n4 2 0\n0 0\n1 0 0\n1 1 0\n0 1 0\n" + faces},
+      {"face_color", "OFF\n4 2 0\n" + square + "3 0 1 2 255 0 0\n3 0 2 3\n"},
+      {"plus_sign", "OFF\n4 2 0\n+0 0 0\n1 0 0\n1 1 0\n0 1 0\n" + faces},
+      {"inf", "OFF\n4 2 0\ninf 0 0\n1 0 0\n1 1 0\n0 1 0\n" + faces},
+      {"nan", "OFF\n4 2 0\nnan 0 0\n1 0 0\n1 1 0\n0 1 0\n" + faces},
+      {"hex", "OFF\n4 2 0\n0x1p3 0 0\n1 0 0\n1 1 0\n0 1 0\n" + faces},
+      {"overflow", "OFF\n4 2 0\n1e400 0 0\n1 0 0\n1 1 0\n0 1 0\n" + faces},
+      {"index_out_of_range", "OFF\n4 2 0\n" + square + "3 0 1 4\n3 0 2 3\n"},
+      {"negative_index", "OFF\n4 2 0\n" + square + "3 0 1 -2\n3 0 2 3\n"},
+      {"two_gon", "OFF\n4 2 0\n" + square + "2 0 1\n3 0 2 3\n"},
+      {"missing_index", "OFF\n4 2 0\n" + square + "3 0 1\n3 0 2 3\n"},
+      {"too_few_faces", "OFF\n4 3 0\n" + square + faces},
+      {"too_many_faces", "OFF\n4 1 0\n" + square + faces},
+      {"two_counts", "OFF\n4 2\n" + square + faces},
+      {"no_vertices", "OFF\n0 0 0\n"},
+      {"header_only", "OFF\n"}};
+  for (const auto& c : declined_cases)
+    BOOST_CHECK_MESSAGE(!check_plain_OFF_against_CGAL(write_test_file(c.first + ".off", c.second)),
+                        c.first << ": taken by the fast path");
+  // a declined file still loads (or fails) through CGAL: a comment is fine
+  Mesh mesh;
+  const IP::Validation_result r =
+      load(write_test_file("comment_mesh.off", "OFF\n# a comment\n4 2 0\n" + square + faces), mesh);
+  BOOST_CHECK_MESSAGE(r.ok() && num_faces(mesh) == 2, describe(r));
+}
+
 BOOST_AUTO_TEST_CASE(strict_mode_turns_repairs_into_errors) {
   IP::Validation_options strict;
   strict.strict = true;
