@@ -771,4 +771,11 @@ BOOST_AUTO_TEST_CASE(corpus_all_meshes,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   BOOST_TEST_MESSAGE("corpus: " << files.size() << " files, " << rejected
                                 << " rejected as expected, " << seconds << " s");
+  // the fast OFF reader against CGAL's on every corpus file
+  std::size_t taken = 0;
+  for (const fs::path& file : files)
+    taken += check_plain_OFF_against_CGAL(file.string());
+  BOOST_TEST_MESSAGE(
+      "corpus: " << taken << " of " << files.size()
+                 << " files taken by the fast OFF reader, each equal to CGAL's soup");
 }
