@@ -442,14 +442,17 @@ BOOST_AUTO_TEST_CASE(good_files_load_preserving_vertex_order) {
 
 namespace {
 
-// read_plain_OFF() either declines `path` (false, nothing read) or gives
-// exactly the soup of CGAL::IO::read_polygon_soup(): the same polygons and
-// bit-identical coordinates (signs of zeros included). Returns whether the
-// fast path took the file.
-bool check_plain_OFF_against_CGAL(const std::string& path) {
+// read_plain_OFF() (read_plain_OBJ() for a .obj) either declines `path`
+// (false, nothing read) or gives exactly the soup of
+// CGAL::IO::read_polygon_soup(): the same polygons and bit-identical
+// coordinates (signs of zeros included). Returns whether the fast path took
+// the file.
+bool check_plain_reader_against_CGAL(const std::string& path) {
   std::vector<IP::internal::Soup_point> fast_points, cgal_points;
   std::vector<IP::internal::Soup_polygon> fast_polygons, cgal_polygons;
-  const bool fast = IP::internal::read_plain_OFF(path, fast_points, fast_polygons);
+  const bool obj = fs::path(path).extension() == ".obj";
+  const bool fast = obj ? IP::internal::read_plain_OBJ(path, fast_points, fast_polygons)
+                        : IP::internal::read_plain_OFF(path, fast_points, fast_polygons);
   if (!fast) {
     BOOST_CHECK_MESSAGE(fast_points.empty() && fast_polygons.empty(),
                         path << ": declined, but left data behind");
@@ -480,19 +483,20 @@ std::string write_test_file(const std::string& name, const std::string& text) {
 
 } // namespace
 
-// The fast OFF reader on every OFF file of the repository, and on files that
-// probe its subset: those it takes must give CGAL's soup, the others are
+// The fast OFF and OBJ readers on every such file of the repository, and on
+// files that probe their subsets: those it takes must give CGAL's soup, the others are
 // left to CGAL (whose results, errors included, the other tests check).
-BOOST_AUTO_TEST_CASE(plain_OFF_reader_gives_CGALs_soup) {
+BOOST_AUTO_TEST_CASE(plain_readers_give_CGALs_soup) {
   std::size_t taken = 0, files = 0;
   for (const char* sub : {"/good", "/bad", "/meshes"})
     for (const fs::directory_entry& e : fs::directory_iterator(std::string(IP_TEST_DATA) + sub))
-      if (e.path().extension() == ".off") {
+      if (e.path().extension() == ".off" || e.path().extension() == ".obj") {
         ++files;
-        taken += check_plain_OFF_against_CGAL(e.path().string());
+        taken += check_plain_reader_against_CGAL(e.path().string());
       }
   BOOST_CHECK_GE(taken, 15u); // (the unreadable and empty ones are declined)
-  BOOST_TEST_MESSAGE(taken << " of " << files << " repository OFF files taken by the fast path");
+  BOOST_TEST_MESSAGE(taken << " of " << files
+                           << " repository OFF and OBJ files taken by the fast paths");
 
   const std::string faces = "3 0 1 2\n3 0 2 3\n";
   const std::string square = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
@@ -510,8 +514,9 @@ BOOST_AUTO_TEST_CASE(plain_OFF_reader_gives_CGALs_soup) {
                       faces},
       {"quad", "OFF\n4 1 0\n" + square + "4 0 1 2 3\n"}};
   for (const auto& c : taken_cases)
-    BOOST_CHECK_MESSAGE(check_plain_OFF_against_CGAL(write_test_file(c.first + ".off", c.second)),
-                        c.first << ": declined by the fast path");
+    BOOST_CHECK_MESSAGE(
+        check_plain_reader_against_CGAL(write_test_file(c.first + ".off", c.second)),
+        c.first << ": declined by the fast path");
   // declined: anything outside the plain subset
   const std::vector<std::pair<std::string, std::string>> declined_cases = {
       {"comment", "OFF\n# a comment\n4 2 0\n" + square + faces},
@@ -539,8 +544,44 @@ BOOST_AUTO_TEST_CASE(plain_OFF_reader_gives_CGALs_soup) {
       {"no_vertices", "OFF\n0 0 0\n"},
       {"header_only", "OFF\n"}};
   for (const auto& c : declined_cases)
-    BOOST_CHECK_MESSAGE(!check_plain_OFF_against_CGAL(write_test_file(c.first + ".off", c.second)),
-                        c.first << ": taken by the fast path");
+    BOOST_CHECK_MESSAGE(
+        !check_plain_reader_against_CGAL(write_test_file(c.first + ".off", c.second)),
+        c.first << ": taken by the fast path");
+  // OBJ: taken with the lines CGAL ignores, corner forms i, i/j, i//k,
+  // i/j/k, blanks, CR LF and a quad; declined otherwise
+  const std::string obj_vertices = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
+  const std::vector<std::pair<std::string, std::string>> obj_taken = {
+      {"plain", obj_vertices + "f 1 2 3\nf 1 3 4\n"},
+      {"ignored_lines", "# c\nmtllib a.mtl\no x\n" + obj_vertices +
+                            "vt 0 0\nvn 0 0 1\ng y\ns 1\nusemtl m\n#c\nf 1 2 3\nf 1 3 4\n"},
+      {"corners", obj_vertices + "f 1/1 2/2 3/3\nf 1//1 3//3  4//4 \nf 1/2/3 2/3/4 3/4/1\n"},
+      {"crlf_blanks", "v 0\t0 0\r\n\r\n  v 1 0 0\r\nv 1 1 0 \r\nv 0 1 0\r\nf 1 2 3\r\n"
+                      "f 1/1/1 3/3/3 4/4/4\r\n"},
+      {"faces_first", "f 1 2 3\n" + obj_vertices},
+      {"quad", obj_vertices + "f 1 2 3 4\n"}};
+  for (const auto& c : obj_taken)
+    BOOST_CHECK_MESSAGE(
+        check_plain_reader_against_CGAL(write_test_file(c.first + ".obj", c.second)),
+        c.first << ".obj: declined by the fast path");
+  const std::vector<std::pair<std::string, std::string>> obj_declined = {
+      {"negative", obj_vertices + "f -4 -3 -2\n"},
+      {"zero", obj_vertices + "f 0 1 2\n"},
+      {"out_of_range", obj_vertices + "f 1 2 5\n"},
+      {"tab_in_face", obj_vertices + "f 1\t2\t3\n"},
+      {"two_corners", obj_vertices + "f 1 2\nf 1 2 3\n"},
+      {"four_coordinates", "v 0 0 0 1\nv 1 0 0\nv 1 1 0\nf 1 2 3\n"},
+      {"two_coordinates", "v 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n"},
+      {"trailing_comment", obj_vertices + "f 1 2 3 # c\n"},
+      {"line", obj_vertices + "l 1 2\nf 1 2 3\n"},
+      {"vp", obj_vertices + "vp 0.5\nf 1 2 3\n"},
+      {"letters_in_corner", obj_vertices + "f 1a 2 3\n"},
+      {"plus_sign", "v +0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n"},
+      {"no_face", obj_vertices},
+      {"no_vertex", "f 1 2 3\n"}};
+  for (const auto& c : obj_declined)
+    BOOST_CHECK_MESSAGE(
+        !check_plain_reader_against_CGAL(write_test_file(c.first + ".obj", c.second)),
+        c.first << ".obj: taken by the fast path");
   // a declined file still loads (or fails) through CGAL: a comment is fine
   Mesh mesh;
   const IP::Validation_result r =
@@ -774,7 +815,7 @@ BOOST_AUTO_TEST_CASE(corpus_all_meshes,
   // the fast OFF reader against CGAL's on every corpus file
   std::size_t taken = 0;
   for (const fs::path& file : files)
-    taken += check_plain_OFF_against_CGAL(file.string());
+    taken += check_plain_reader_against_CGAL(file.string());
   BOOST_TEST_MESSAGE(
       "corpus: " << taken << " of " << files.size()
                  << " files taken by the fast OFF reader, each equal to CGAL's soup");

@@ -13,7 +13,7 @@
 #ifndef CGAL_INTRINSIC_PARAMETERIZATION_IO_READ_MESH_H
 #define CGAL_INTRINSIC_PARAMETERIZATION_IO_READ_MESH_H
 
-#include <CGAL/Intrinsic_parameterization/IO/read_plain_OFF.h>
+#include <CGAL/Intrinsic_parameterization/IO/read_plain_soup.h>
 #include <CGAL/Intrinsic_parameterization/validate_mesh.h>
 
 #include <CGAL/IO/OFF/File_scanner_OFF.h>
@@ -346,16 +346,14 @@ Validation_result check_polygon_soup(const std::vector<Point>& points,
 ///
 /// The format is chosen by the extension (`.off`, `.obj`, `.ply`, `.stl`,
 /// case-insensitive) and the file is read with
-/// `CGAL::IO::read_polygon_soup()`, except a plain ASCII OFF file (one
-/// vertex of three coordinates or one face per line, no comments), which a
-/// faster reader turns into the same soup. Before a mesh is built, the soup is
-/// checked and the first problem is returned with a message naming the
-/// element (0-based vertex and face indices in file order):
-/// `FILE_UNREADABLE` (cannot open, unsupported extension, parse error; for
-/// OFF the message names the vertex or face that cannot be read),
-/// `EMPTY_MESH`, `INVALID_FACE_INDEX`, `DEGENERATE_FACE` (a face with fewer
-/// than three or repeated vertices), `NON_FINITE_COORDINATE`,
-/// `NON_MANIFOLD_EDGE` (more than two faces on an edge),
+/// `CGAL::IO::read_polygon_soup()`, except plain OFF and OBJ files (one
+/// vertex of three coordinates or one face per line; see
+/// IO/read_plain_soup.h), which faster readers turn into the same soup. Before a mesh is built, the
+/// soup is checked and the first problem is returned with a message naming the element (0-based
+/// vertex and face indices in file order): `FILE_UNREADABLE` (cannot open, unsupported extension,
+/// parse error; for OFF the message names the vertex or face that cannot be read), `EMPTY_MESH`,
+/// `INVALID_FACE_INDEX`, `DEGENERATE_FACE` (a face with fewer than three or repeated vertices),
+/// `NON_FINITE_COORDINATE`, `NON_MANIFOLD_EDGE` (more than two faces on an edge),
 /// `INCONSISTENT_ORIENTATION` (two faces traverse an edge in the same
 /// direction), `NON_MANIFOLD_VERTEX` (the faces around a vertex form several
 /// fans). Then:
@@ -411,9 +409,10 @@ Validation_result read_disk_mesh(const std::string& path, CGAL::Surface_mesh<Poi
   bool read_ok = false;
   std::string thrown; // a reader that throws on malformed input still has a bad file
   try {
-    // the common plain OFF file by the fast reader, everything else by CGAL's
+    // the common plain OFF and OBJ files by the fast readers, the rest by CGAL's
     read_ok =
         (ext == "off" && internal::read_plain_OFF(path, soup_points, polygons)) ||
+        (ext == "obj" && internal::read_plain_OBJ(path, soup_points, polygons)) ||
         CGAL::IO::read_polygon_soup(path, soup_points, polygons, CGAL::parameters::verbose(false));
   } catch (const std::exception& e) {
     thrown = std::string(" (the reader threw: ") + e.what() + ")";

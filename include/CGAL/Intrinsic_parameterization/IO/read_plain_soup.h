@@ -1,19 +1,27 @@
 // Copyright (c) 2026 Intrinsic_parameterization contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
-// A fast path for the common OFF file: ASCII, header "OFF", then one vertex
-// (exactly three coordinates) or one face (its size, at least 3, and its
-// indices) per line, and nothing else. CGAL::IO::read_OFF() reads every
-// token through an iostream and its general scanner (comments, colors,
-// normals, homogeneous and binary files), which made it the slowest step of
-// the command-line tool on large meshes (0.10 s for a 63k-face file, more
-// than the harmonic map of it). Any file outside this subset is left to CGAL
-// untouched, so an accepted file gives exactly CGAL's soup: the numbers are
-// parsed by std::from_chars, correctly rounded like the stream extraction
-// behind CGAL's reader. Not documented API.
+// Fast paths for the common OFF and OBJ files. CGAL::IO::read_OFF() and
+// read_OBJ() read every token through iostreams (OFF through a general
+// scanner for comments, colors, normals, homogeneous and binary files),
+// which made reading the slowest step of the command-line tool on large
+// meshes (0.10 s for a 63k-face OFF file, more than its harmonic map). The
+// readers here take a plain subset of each format, line by line with
+// std::from_chars, and leave any other file to CGAL untouched, so an
+// accepted file gives exactly CGAL's soup: the numbers are correctly
+// rounded like the stream extraction behind CGAL's readers.
+// - plain OFF: header "OFF", the three counts, then one vertex (exactly
+//   three coordinates) or one face (its size, at least 3, and in-range
+//   indices) per line, blank lines allowed, no comments, nothing after the
+//   last face;
+// - plain OBJ: "v" lines with exactly three coordinates, "f" lines of at
+//   least three positive in-range indices ("i", "i/j", "i//k", "i/j/k",
+//   separated by spaces), and lines CGAL ignores ("vt", "vn", "#", "o",
+//   "g", "s", "usemtl", "mtllib").
+// Not documented API.
 
-#ifndef CGAL_INTRINSIC_PARAMETERIZATION_IO_READ_PLAIN_OFF_H
-#define CGAL_INTRINSIC_PARAMETERIZATION_IO_READ_PLAIN_OFF_H
+#ifndef CGAL_INTRINSIC_PARAMETERIZATION_IO_READ_PLAIN_SOUP_H
+#define CGAL_INTRINSIC_PARAMETERIZATION_IO_READ_PLAIN_SOUP_H
 
 #include <algorithm>
 #include <charconv>
@@ -21,6 +29,7 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <vector>
 
@@ -70,10 +79,10 @@ class Line_reader {
   bool m_eof = false;
 };
 
-/// The tokens of one line [b, e) of a plain OFF file.
-class Plain_OFF_line {
+/// The tokens of one line [b, e) of a plain OFF or OBJ file.
+class Plain_line {
  public:
-  Plain_OFF_line(const char* b, const char* e) : m_p(b), m_end(e) {}
+  Plain_line(const char* b, const char* e) : m_p(b), m_end(e) {}
   /// Reads a non-negative integer token.
   bool read(std::size_t& x) {
     skip_blanks();
@@ -86,6 +95,27 @@ class Plain_OFF_line {
     skip_blanks();
     if (m_p == m_end || !(*m_p == '-' || *m_p == '.' || (*m_p >= '0' && *m_p <= '9'))) return false;
     return finish_token(std::from_chars(m_p, m_end, x));
+  }
+  /// Reads a token of non-blank characters (empty at the end of the line).
+  void read_word(const char*& b, const char*& e) {
+    skip_blanks();
+    b = m_p;
+    while (m_p < m_end && !is_blank(*m_p))
+      ++m_p;
+    e = m_p;
+  }
+  /// Reads an OBJ face corner "i", "i/j", "i//k" or "i/j/k" (a positive i;
+  /// the rest, up to the next space, is skipped as CGAL's reader does).
+  bool read_corner(std::size_t& i) {
+    skip_blanks();
+    if (m_p == m_end || *m_p < '1' || *m_p > '9') return false;
+    const std::from_chars_result r = std::from_chars(m_p, m_end, i);
+    if (r.ec != std::errc()) return false;
+    m_p = r.ptr;
+    if (m_p < m_end && *m_p == '/')
+      while (m_p < m_end && *m_p != ' ' && *m_p != '\t')
+        ++m_p;
+    return m_p == m_end || *m_p == ' ' || *m_p == '\r';
   }
   /// Whether the rest of the line is blank.
   bool at_end() {
@@ -134,7 +164,7 @@ bool read_plain_OFF(const std::string& path, std::vector<Point>& points,
     while (reader.next(b, e)) {
       comment = std::memchr(b, '#', static_cast<std::size_t>(e - b)) != nullptr;
       if (comment) return false;
-      if (!Plain_OFF_line(b, e).at_end()) return true;
+      if (!Plain_line(b, e).at_end()) return true;
     }
     return false;
   };
@@ -142,11 +172,11 @@ bool read_plain_OFF(const std::string& path, std::vector<Point>& points,
       std::memchr(b, '#', static_cast<std::size_t>(e - b)))
     return fail();
   // the three counts, on the header line or on the next line
-  Plain_OFF_line header(b + 3, e);
+  Plain_line header(b + 3, e);
   if (b + 3 < e && !(b[3] == ' ' || b[3] == '\t' || b[3] == '\r')) return fail();
   if (header.at_end()) {
     if (!next_line()) return fail();
-    header = Plain_OFF_line(b, e);
+    header = Plain_line(b, e);
   }
   std::size_t nv = 0, nf = 0, ne = 0;
   if (!header.read(nv) || !header.read(nf) || !header.read(ne) || !header.at_end()) return fail();
@@ -156,7 +186,7 @@ bool read_plain_OFF(const std::string& path, std::vector<Point>& points,
   for (std::size_t i = 0; i < nv; ++i) {
     double x, y, z;
     if (!next_line()) return fail();
-    Plain_OFF_line line(b, e);
+    Plain_line line(b, e);
     if (!line.read(x) || !line.read(y) || !line.read(z) || !line.at_end()) return fail();
     points.emplace_back(x, y, z);
   }
@@ -164,7 +194,7 @@ bool read_plain_OFF(const std::string& path, std::vector<Point>& points,
   for (std::size_t f = 0; f < nf; ++f) {
     std::size_t n = 0;
     if (!next_line()) return fail();
-    Plain_OFF_line line(b, e);
+    Plain_line line(b, e);
     if (!line.read(n) || n < 3 || n > nv) return fail();
     polygons.emplace_back(n);
     for (std::size_t& index : polygons.back())
@@ -175,8 +205,59 @@ bool read_plain_OFF(const std::string& path, std::vector<Point>& points,
   return true;
 }
 
+/// Reads the plain OBJ file `path` (see above) into `points` and `polygons`
+/// (cleared first). Returns false, with both empty, for any other file, which
+/// is then for `CGAL::IO::read_polygon_soup()` to read or reject.
+/// \tparam Point constructible from three `double`s
+/// \tparam Polygon a `std::vector<std::size_t>` of vertex indices
+template <class Point, class Polygon>
+bool read_plain_OBJ(const std::string& path, std::vector<Point>& points,
+                    std::vector<Polygon>& polygons) {
+  points.clear();
+  polygons.clear();
+  Line_reader reader(path);
+  if (!reader.is_open()) return false;
+  auto fail = [&]() {
+    points.clear();
+    polygons.clear();
+    return false;
+  };
+  auto is = [](const char* b, const char* e, std::string_view word) {
+    return std::string_view(b, static_cast<std::size_t>(e - b)) == word;
+  };
+  const char *b = nullptr, *e = nullptr;
+  std::size_t largest = 0; // largest index (1-based) of a face
+  while (reader.next(b, e)) {
+    Plain_line line(b, e);
+    const char *wb = nullptr, *we = nullptr;
+    line.read_word(wb, we);
+    if (wb == we || *wb == '#') continue; // blank, or a comment (CGAL: a word starting with #)
+    if (is(wb, we, "v")) {
+      double x, y, z;
+      if (!line.read(x) || !line.read(y) || !line.read(z) || !line.at_end()) return fail();
+      points.emplace_back(x, y, z);
+    } else if (is(wb, we, "f")) {
+      // tabs: CGAL skips the rest of a corner up to a space, not a tab
+      if (std::memchr(b, '\t', static_cast<std::size_t>(e - b))) return fail();
+      polygons.emplace_back();
+      std::size_t i = 0;
+      while (!line.at_end()) {
+        if (!line.read_corner(i)) return fail();
+        polygons.back().push_back(i - 1);
+        largest = (std::max)(largest, i);
+      }
+      if (polygons.back().size() < 3) return fail();
+    } else if (!(is(wb, we, "vt") || is(wb, we, "vn") || is(wb, we, "o") || is(wb, we, "g") ||
+                 is(wb, we, "s") || is(wb, we, "usemtl") || is(wb, we, "mtllib"))) {
+      return fail();
+    }
+  }
+  if (points.empty() || polygons.empty() || largest > points.size()) return fail();
+  return true;
+}
+
 } // namespace internal
 } // namespace Intrinsic_parameterization
 } // namespace CGAL
 
-#endif // CGAL_INTRINSIC_PARAMETERIZATION_IO_READ_PLAIN_OFF_H
+#endif // CGAL_INTRINSIC_PARAMETERIZATION_IO_READ_PLAIN_SOUP_H
