@@ -568,6 +568,7 @@ BOOST_AUTO_TEST_CASE(plain_readers_give_CGALs_soup) {
       {"zero", obj_vertices + "f 0 1 2\n"},
       {"out_of_range", obj_vertices + "f 1 2 5\n"},
       {"tab_in_face", obj_vertices + "f 1\t2\t3\n"},
+      {"cr_in_face", obj_vertices + "f 1\r2 3 4\n"},
       {"two_corners", obj_vertices + "f 1 2\nf 1 2 3\n"},
       {"four_coordinates", "v 0 0 0 1\nv 1 0 0\nv 1 1 0\nf 1 2 3\n"},
       {"two_coordinates", "v 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n"},

@@ -105,7 +105,8 @@ class Plain_line {
     e = m_p;
   }
   /// Reads an OBJ face corner "i", "i/j", "i//k" or "i/j/k" (a positive i;
-  /// the rest, up to the next space, is skipped as CGAL's reader does).
+  /// the rest, up to the next space, is skipped as CGAL's reader does) of a
+  /// line whose only blanks are spaces.
   bool read_corner(std::size_t& i) {
     skip_blanks();
     if (m_p == m_end || *m_p < '1' || *m_p > '9') return false;
@@ -113,9 +114,9 @@ class Plain_line {
     if (r.ec != std::errc()) return false;
     m_p = r.ptr;
     if (m_p < m_end && *m_p == '/')
-      while (m_p < m_end && *m_p != ' ' && *m_p != '\t')
+      while (m_p < m_end && *m_p != ' ')
         ++m_p;
-    return m_p == m_end || *m_p == ' ' || *m_p == '\r';
+    return m_p == m_end || *m_p == ' ';
   }
   /// Whether the rest of the line is blank.
   bool at_end() {
@@ -237,12 +238,16 @@ bool read_plain_OBJ(const std::string& path, std::vector<Point>& points,
       if (!line.read(x) || !line.read(y) || !line.read(z) || !line.at_end()) return fail();
       points.emplace_back(x, y, z);
     } else if (is(wb, we, "f")) {
-      // tabs: CGAL skips the rest of a corner up to a space, not a tab
-      if (std::memchr(b, '\t', static_cast<std::size_t>(e - b))) return fail();
+      // only spaces between the corners (CGAL skips the rest of a corner up
+      // to a space, across a tab or a carriage return), and a final CR
+      const char* end = e > we && e[-1] == '\r' ? e - 1 : e;
+      if (std::find_if(we, end, [](char c) { return c == '\t' || c == '\r'; }) != end)
+        return fail();
+      Plain_line corners(we, end);
       polygons.emplace_back();
       std::size_t i = 0;
-      while (!line.at_end()) {
-        if (!line.read_corner(i)) return fail();
+      while (!corners.at_end()) {
+        if (!corners.read_corner(i)) return fail();
         polygons.back().push_back(i - 1);
         largest = (std::max)(largest, i);
       }
