@@ -141,6 +141,21 @@ class Plain_line {
   const char* m_end;
 };
 
+/// Runs `parse(reader)` over the lines of `path` into `points` and
+/// `polygons` (cleared first), which are emptied again if it declines the
+/// file (returns false).
+template <class Point, class Polygon, class Parse>
+bool read_plain_soup(const std::string& path, std::vector<Point>& points,
+                     std::vector<Polygon>& polygons, Parse parse) {
+  points.clear();
+  polygons.clear();
+  Line_reader reader(path);
+  if (reader.is_open() && parse(reader)) return true;
+  points.clear();
+  polygons.clear();
+  return false;
+}
+
 /// Reads the plain OFF file `path` (see above) into `points` and `polygons`
 /// (cleared first). Returns false, with both empty, for any other file, which
 /// is then for `CGAL::IO::read_polygon_soup()` to read or reject.
@@ -149,61 +164,54 @@ class Plain_line {
 template <class Point, class Polygon>
 bool read_plain_OFF(const std::string& path, std::vector<Point>& points,
                     std::vector<Polygon>& polygons) {
-  points.clear();
-  polygons.clear();
-  Line_reader reader(path);
-  if (!reader.is_open()) return false;
-  auto fail = [&]() {
-    points.clear();
-    polygons.clear();
-    return false;
-  };
-  const char *b = nullptr, *e = nullptr;
-  bool comment = false;
-  // the next line that is not blank; false at the end or at a comment
-  auto next_line = [&]() {
-    while (reader.next(b, e)) {
-      comment = std::memchr(b, '#', static_cast<std::size_t>(e - b)) != nullptr;
-      if (comment) return false;
-      if (!Plain_line(b, e).at_end()) return true;
+  return read_plain_soup(path, points, polygons, [&](Line_reader& reader) {
+    const char *b = nullptr, *e = nullptr;
+    bool comment = false;
+    // the next line that is not blank; false at the end or at a comment
+    auto next_line = [&]() {
+      while (reader.next(b, e)) {
+        comment = std::memchr(b, '#', static_cast<std::size_t>(e - b)) != nullptr;
+        if (comment) return false;
+        if (!Plain_line(b, e).at_end()) return true;
+      }
+      return false;
+    };
+    if (!reader.next(b, e) || e - b < 3 || std::string(b, 3) != "OFF" ||
+        std::memchr(b, '#', static_cast<std::size_t>(e - b)))
+      return false;
+    // the three counts, on the header line or on the next line
+    Plain_line header(b + 3, e);
+    if (b + 3 < e && !(b[3] == ' ' || b[3] == '\t' || b[3] == '\r')) return false;
+    if (header.at_end()) {
+      if (!next_line()) return false;
+      header = Plain_line(b, e);
     }
-    return false;
-  };
-  if (!reader.next(b, e) || e - b < 3 || std::string(b, 3) != "OFF" ||
-      std::memchr(b, '#', static_cast<std::size_t>(e - b)))
-    return fail();
-  // the three counts, on the header line or on the next line
-  Plain_line header(b + 3, e);
-  if (b + 3 < e && !(b[3] == ' ' || b[3] == '\t' || b[3] == '\r')) return fail();
-  if (header.at_end()) {
-    if (!next_line()) return fail();
-    header = Plain_line(b, e);
-  }
-  std::size_t nv = 0, nf = 0, ne = 0;
-  if (!header.read(nv) || !header.read(nf) || !header.read(ne) || !header.at_end()) return fail();
-  if (nv == 0 || nf == 0) return fail();
-  // (a header may lie: no reservation beyond what a few megabytes hold)
-  points.reserve(std::min<std::size_t>(nv, 1 << 18));
-  for (std::size_t i = 0; i < nv; ++i) {
-    double x, y, z;
-    if (!next_line()) return fail();
-    Plain_line line(b, e);
-    if (!line.read(x) || !line.read(y) || !line.read(z) || !line.at_end()) return fail();
-    points.emplace_back(x, y, z);
-  }
-  polygons.reserve(std::min<std::size_t>(nf, 1 << 18));
-  for (std::size_t f = 0; f < nf; ++f) {
-    std::size_t n = 0;
-    if (!next_line()) return fail();
-    Plain_line line(b, e);
-    if (!line.read(n) || n < 3 || n > nv) return fail();
-    polygons.emplace_back(n);
-    for (std::size_t& index : polygons.back())
-      if (!line.read(index) || index >= nv) return fail();
-    if (!line.at_end()) return fail();
-  }
-  if (next_line() || comment) return fail(); // more than the header announced, or a comment
-  return true;
+    std::size_t nv = 0, nf = 0, ne = 0;
+    if (!header.read(nv) || !header.read(nf) || !header.read(ne) || !header.at_end()) return false;
+    if (nv == 0 || nf == 0) return false;
+    // (a header may lie: no reservation beyond what a few megabytes hold)
+    points.reserve(std::min<std::size_t>(nv, 1 << 18));
+    for (std::size_t i = 0; i < nv; ++i) {
+      double x, y, z;
+      if (!next_line()) return false;
+      Plain_line line(b, e);
+      if (!line.read(x) || !line.read(y) || !line.read(z) || !line.at_end()) return false;
+      points.emplace_back(x, y, z);
+    }
+    polygons.reserve(std::min<std::size_t>(nf, 1 << 18));
+    for (std::size_t f = 0; f < nf; ++f) {
+      std::size_t n = 0;
+      if (!next_line()) return false;
+      Plain_line line(b, e);
+      if (!line.read(n) || n < 3 || n > nv) return false;
+      polygons.emplace_back(n);
+      for (std::size_t& index : polygons.back())
+        if (!line.read(index) || index >= nv) return false;
+      if (!line.at_end()) return false;
+    }
+    if (next_line() || comment) return false; // more than the header announced, or a comment
+    return true;
+  });
 }
 
 /// Reads the plain OBJ file `path` (see above) into `points` and `polygons`
@@ -214,51 +222,43 @@ bool read_plain_OFF(const std::string& path, std::vector<Point>& points,
 template <class Point, class Polygon>
 bool read_plain_OBJ(const std::string& path, std::vector<Point>& points,
                     std::vector<Polygon>& polygons) {
-  points.clear();
-  polygons.clear();
-  Line_reader reader(path);
-  if (!reader.is_open()) return false;
-  auto fail = [&]() {
-    points.clear();
-    polygons.clear();
-    return false;
-  };
-  auto is = [](const char* b, const char* e, std::string_view word) {
-    return std::string_view(b, static_cast<std::size_t>(e - b)) == word;
-  };
-  const char *b = nullptr, *e = nullptr;
-  std::size_t largest = 0; // largest index (1-based) of a face
-  while (reader.next(b, e)) {
-    Plain_line line(b, e);
-    const char *wb = nullptr, *we = nullptr;
-    line.read_word(wb, we);
-    if (wb == we || *wb == '#') continue; // blank, or a comment (CGAL: a word starting with #)
-    if (is(wb, we, "v")) {
-      double x, y, z;
-      if (!line.read(x) || !line.read(y) || !line.read(z) || !line.at_end()) return fail();
-      points.emplace_back(x, y, z);
-    } else if (is(wb, we, "f")) {
-      // only spaces between the corners (CGAL skips the rest of a corner up
-      // to a space, across a tab or a carriage return), and a final CR
-      const char* end = e > we && e[-1] == '\r' ? e - 1 : e;
-      if (std::find_if(we, end, [](char c) { return c == '\t' || c == '\r'; }) != end)
-        return fail();
-      Plain_line corners(we, end);
-      polygons.emplace_back();
-      std::size_t i = 0;
-      while (!corners.at_end()) {
-        if (!corners.read_corner(i)) return fail();
-        polygons.back().push_back(i - 1);
-        largest = (std::max)(largest, i);
+  return read_plain_soup(path, points, polygons, [&](Line_reader& reader) {
+    auto is = [](const char* b, const char* e, std::string_view word) {
+      return std::string_view(b, static_cast<std::size_t>(e - b)) == word;
+    };
+    const char *b = nullptr, *e = nullptr;
+    std::size_t largest = 0; // largest index (1-based) of a face
+    while (reader.next(b, e)) {
+      Plain_line line(b, e);
+      const char *wb = nullptr, *we = nullptr;
+      line.read_word(wb, we);
+      if (wb == we || *wb == '#') continue; // blank, or a comment (CGAL: a word starting with #)
+      if (is(wb, we, "v")) {
+        double x, y, z;
+        if (!line.read(x) || !line.read(y) || !line.read(z) || !line.at_end()) return false;
+        points.emplace_back(x, y, z);
+      } else if (is(wb, we, "f")) {
+        // only spaces between the corners (CGAL skips the rest of a corner up
+        // to a space, across a tab or a carriage return), and a final CR
+        const char* end = e > we && e[-1] == '\r' ? e - 1 : e;
+        if (std::find_if(we, end, [](char c) { return c == '\t' || c == '\r'; }) != end)
+          return false;
+        Plain_line corners(we, end);
+        polygons.emplace_back();
+        std::size_t i = 0;
+        while (!corners.at_end()) {
+          if (!corners.read_corner(i)) return false;
+          polygons.back().push_back(i - 1);
+          largest = (std::max)(largest, i);
+        }
+        if (polygons.back().size() < 3) return false;
+      } else if (!(is(wb, we, "vt") || is(wb, we, "vn") || is(wb, we, "o") || is(wb, we, "g") ||
+                   is(wb, we, "s") || is(wb, we, "usemtl") || is(wb, we, "mtllib"))) {
+        return false;
       }
-      if (polygons.back().size() < 3) return fail();
-    } else if (!(is(wb, we, "vt") || is(wb, we, "vn") || is(wb, we, "o") || is(wb, we, "g") ||
-                 is(wb, we, "s") || is(wb, we, "usemtl") || is(wb, we, "mtllib"))) {
-      return fail();
     }
-  }
-  if (points.empty() || polygons.empty() || largest > points.size()) return fail();
-  return true;
+    return !points.empty() && !polygons.empty() && largest <= points.size();
+  });
 }
 
 } // namespace internal
