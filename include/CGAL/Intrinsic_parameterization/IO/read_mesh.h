@@ -348,13 +348,15 @@ Validation_result check_polygon_soup(const std::vector<Point>& points,
 /// case-insensitive) and the file is read with
 /// `CGAL::IO::read_polygon_soup()`, except plain OFF and OBJ files (one
 /// vertex of three coordinates or one face per line; see
-/// IO/read_plain_soup.h), which faster readers turn into the same soup. Before a mesh is built, the
-/// soup is checked and the first problem is returned with a message naming the element (0-based
-/// vertex and face indices in file order): `FILE_UNREADABLE` (cannot open, unsupported extension,
-/// parse error; for OFF the message names the vertex or face that cannot be read), `EMPTY_MESH`,
-/// `INVALID_FACE_INDEX`, `DEGENERATE_FACE` (a face with fewer than three or repeated vertices),
-/// `NON_FINITE_COORDINATE`, `NON_MANIFOLD_EDGE` (more than two faces on an edge),
-/// `INCONSISTENT_ORIENTATION` (two faces traverse an edge in the same
+/// IO/read_plain_soup.h), which faster readers turn into the same soup.
+/// Before a mesh is built, the soup is checked and the first problem is
+/// returned with a message naming the element (0-based vertex and face
+/// indices in file order): `FILE_UNREADABLE` (cannot open, unsupported
+/// extension, parse error; for OFF the message names the vertex or face
+/// that cannot be read), `EMPTY_MESH`, `INVALID_FACE_INDEX`,
+/// `DEGENERATE_FACE` (a face with fewer than three or repeated vertices),
+/// `NON_FINITE_COORDINATE`, `NON_MANIFOLD_EDGE` (more than two faces on an
+/// edge), `INCONSISTENT_ORIENTATION` (two faces traverse an edge in the same
 /// direction), `NON_MANIFOLD_VERTEX` (the faces around a vertex form several
 /// fans). Then:
 /// - vertices used by no face are dropped, with a notice saying which (the

@@ -176,7 +176,7 @@ bool read_plain_OFF(const std::string& path, std::vector<Point>& points,
       }
       return false;
     };
-    if (!reader.next(b, e) || e - b < 3 || std::string(b, 3) != "OFF" ||
+    if (!reader.next(b, e) || e - b < 3 || std::string_view(b, 3) != "OFF" ||
         std::memchr(b, '#', static_cast<std::size_t>(e - b)))
       return false;
     // the three counts, on the header line or on the next line

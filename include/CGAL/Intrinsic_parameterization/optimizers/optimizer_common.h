@@ -56,7 +56,7 @@ inline bool fail(Optimizer_result& r, Optimizer_status s, const std::string& det
 
 /// Why a triangulation with several connected components cannot be
 /// parameterized, naming the first vertex outside the component of vertex 0
-/// (a breadth-first search, on this failure path only).
+/// (a depth-first search, on this failure path only).
 template <class GT>
 std::string components_message(const Intrinsic_triangulation<GT>& tr) {
   const auto& m = tr.mesh();
