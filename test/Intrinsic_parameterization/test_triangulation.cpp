@@ -366,6 +366,65 @@ BOOST_AUTO_TEST_CASE(delaunay_signs_next_to_a_degenerate_face) {
   BOOST_TEST(st.flips == 0u);
 }
 
+namespace {
+// has_non_Delaunay_edge() (from the cached signs, computing the missing ones)
+// against the free predicate on every diamond, and number_of_border_edges()
+// against a count; `name` for messages
+void check_non_Delaunay_scan(Tr& tr, const std::string& name) {
+  std::size_t negative = 0, border = 0;
+  for (auto e : tr.mesh().edges()) {
+    if (tr.is_border(e)) {
+      ++border;
+      continue;
+    }
+    const Tr::Diamond d = tr.diamond(e);
+    negative += IP::delaunay_sign(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj) == CGAL::NEGATIVE;
+  }
+  BOOST_TEST(tr.has_non_Delaunay_edge() == (negative > 0), name << ": " << negative);
+  BOOST_TEST(border == tr.number_of_border_edges(), name);
+}
+} // namespace
+
+// The verification pass's scan: on fresh triangulations (no sign cached),
+// after Delaunay flipping (every interior sign cached; non-Delaunay edges
+// left only where blocked or a rounding tie) and after a few more flips
+// (which forget the signs of their diamonds); on the repository meshes, a
+// mesh with a zero-area face (signs zero) and tiny and huge scales.
+BOOST_AUTO_TEST_CASE(non_Delaunay_scan_matches_the_predicate) {
+  std::vector<std::pair<std::string, Mesh>> meshes;
+  for (const std::string& name : kRepoMeshes)
+    meshes.emplace_back(name, load<Mesh>(repo_mesh(name)));
+  meshes.emplace_back("degenerate_face",
+                      load<Mesh>(std::string(IP_TEST_DATA) + "/bad/degenerate_face.off"));
+  for (const double scale : {0x1p-210, 0x1p+210}) {
+    Mesh m = load<Mesh>(repo_mesh("optcuts_cat"));
+    for (auto v : m.vertices())
+      m.point(v) = CGAL::ORIGIN + scale * (m.point(v) - CGAL::ORIGIN);
+    meshes.emplace_back("optcuts_cat scaled", m);
+  }
+  std::size_t with_non_delaunay = 0;
+  for (auto& nm : meshes) {
+    Tr tr(nm.second);
+    BOOST_TEST_REQUIRE(tr.is_valid(), nm.first << ": " << tr.error());
+    with_non_delaunay += tr.has_non_Delaunay_edge();
+    {
+      Tr fresh(nm.second);
+      check_non_Delaunay_scan(fresh, nm.first);
+    }
+    const IP::Delaunay_flip_statistics st = IP::make_planar_intrinsic_Delaunay(tr);
+    BOOST_TEST(tr.has_non_Delaunay_edge() == (st.blocked + st.rounding_ties > 0), nm.first);
+    check_non_Delaunay_scan(tr, nm.first + " after Delaunay flipping");
+    std::size_t flips = 0;
+    for (auto e : tr.mesh().edges())
+      if (flips < 5 && !tr.is_border(e) && tr.check_flip(e) == IP::Flip_status::OK) {
+        tr.flip(e);
+        ++flips;
+      }
+    check_non_Delaunay_scan(tr, nm.first + " after flips");
+  }
+  BOOST_TEST(with_non_delaunay > 3u); // (the input meshes are mostly not Delaunay)
+}
+
 BOOST_AUTO_TEST_CASE(planar_delaunay_on_repository_meshes) {
   for (const std::string& name : kRepoMeshes) check_delaunay_result(load<Mesh>(repo_mesh(name)), name);
 }

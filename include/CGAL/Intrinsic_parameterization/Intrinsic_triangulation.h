@@ -139,6 +139,7 @@ public:
     m_delaunay = other.m_delaunay;
     m_all_faces_valid = other.m_all_faces_valid;
     m_components = other.m_components;
+    m_border_edges = other.m_border_edges;
     m_error = other.m_error;
     m_observers.clear(); // observers belong to one object
     return *this;
@@ -160,6 +161,14 @@ public:
 
   bool is_border(edge_descriptor e) const { return m_mesh.is_border(e); }
   bool is_border(vertex_descriptor v) const { return m_on_border[v.idx()]; }
+  /// Number of border edges (flips never change them).
+  std::size_t number_of_border_edges() const {
+    if (m_border_edges != not_counted) return m_border_edges;
+    std::size_t n = 0; // (construction stopped early: invalid input)
+    for (edge_descriptor e : m_mesh.edges())
+      n += m_mesh.is_border(e) ? 1 : 0;
+    return n;
+  }
   std::size_t degree(vertex_descriptor v) const { return m_degree[v.idx()]; }
   /// Number of connected components (of the vertices used by faces; flips
   /// never change it). The optimizers need 1: a component without the
@@ -265,6 +274,21 @@ public:
       c = static_cast<signed char>(compute_delaunay_sign(e));
     }
     return static_cast<CGAL::Sign>(c);
+  }
+
+  /// Whether some edge is not locally Delaunay (`delaunay_sign()` negative):
+  /// after Delaunay flipping, which leaves every sign cached, a scan of one
+  /// byte per edge. Signs not cached are computed and cached.
+  bool has_non_Delaunay_edge() {
+    const std::size_t ne = m_mesh.number_of_edges();
+    const signed char negative = static_cast<signed char>(CGAL::NEGATIVE);
+    for (std::size_t e = 0; e < ne; ++e) {
+      const signed char c = e < m_delaunay.size() ? m_delaunay[e] : unknown_sign;
+      if (c == negative) return true;
+      if (c == unknown_sign && cached_delaunay_sign(edge_descriptor(e)) == CGAL::NEGATIVE)
+        return true;
+    }
+    return false;
   }
 
   /// Whether `e` may be flipped so that the triangulation stays a simple,
@@ -522,10 +546,14 @@ private:
     m_delaunay.assign(m_mesh.number_of_edges(), unknown_sign);
     m_on_border.assign(nv, false);
     m_degree.assign(nv, 0);
+    m_border_edges = 0;
     for (halfedge_descriptor h : m_mesh.halfedges()) {
       const std::size_t t = m_mesh.target(h).idx();
       ++m_degree[t];
-      if (m_mesh.is_border(h)) m_on_border[t] = true;
+      if (m_mesh.is_border(h)) {
+        m_on_border[t] = true;
+        ++m_border_edges; // (one border halfedge per border edge)
+      }
     }
     // connected components of the vertices used by faces (Boost's union-find
     // over the edges); flips never change them
@@ -554,6 +582,8 @@ private:
   // valid ones (`check_flip()`), so Delaunay signs then skip that test.
   signed char m_all_faces_valid = -1;
   std::size_t m_components = 0;
+  static constexpr std::size_t not_counted = static_cast<std::size_t>(-1);
+  std::size_t m_border_edges = not_counted; // counted by build()
   std::string m_error;
   std::vector<Flip_observer*> m_observers;
 };

@@ -255,20 +255,11 @@ Flip_pass_statistics flip_pass(Intrinsic_triangulation<GeomTraits>& tr,
   // candidate: every visit would be skipped, and no flip can change that.
   // One scan of the cached signs gives the same statistics.
   if (options.delaunay_prefilter) {
-    std::size_t interior = 0;
-    bool any = false;
-    for (edge_descriptor e : m.edges()) {
-      if (m.is_border(e)) continue;
-      ++interior;
-      if (tr.cached_delaunay_sign(e) == CGAL::NEGATIVE) {
-        any = true;
-        break;
-      }
-    }
-    if (!any) {
+    if (!tr.has_non_Delaunay_edge()) {
       // (the queue orders visit each edge once; the greedy order visits
       // only edges in its heap, which stays empty)
-      if (options.order != Flip_order::Greedy) st.candidates = st.skipped_delaunay = interior;
+      if (options.order != Flip_order::Greedy)
+        st.candidates = st.skipped_delaunay = m.number_of_edges() - tr.number_of_border_edges();
       st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return st;
     }
