@@ -170,6 +170,7 @@ BOOST_AUTO_TEST_CASE(flip_pass_symmetric_dirichlet) {
 // work: same flips, same energy.
 template <class Energy>
 void check_prefilter_is_exact() {
+  std::size_t verified = 0;
   for (const std::string& name : kMeshes) {
     const Mesh mesh = ip_test::load(ip_test::repo_mesh(name));
     Tr a(mesh), b(mesh);
@@ -182,7 +183,23 @@ void check_prefilter_is_exact() {
     BOOST_TEST(sa.flips == sb.flips, name);
     BOOST_TEST(sa.energy_change == sb.energy_change, name);
     BOOST_TEST(sb.skipped_delaunay > 0u);
+    // the verification pass after Delaunay flipping: one scan of the cached
+    // signs, with the statistics of visiting every interior edge once
+    Tr c(mesh);
+    const IP::Delaunay_flip_statistics ds = IP::make_planar_intrinsic_Delaunay(c);
+    BOOST_TEST_REQUIRE(IP::optimize_positions(Energy(), c, uv).ok());
+    const IP::Flip_pass_statistics sc = IP::flip_pass(c, uv, Energy(), fo);
+    std::size_t interior = 0;
+    for (auto e : c.mesh().edges())
+      interior += c.is_border(e) ? 0 : 1;
+    if (ds.blocked + ds.rounding_ties == 0) {
+      BOOST_TEST(sc.flips == 0u, name);
+      BOOST_TEST(sc.candidates == interior, name);
+      BOOST_TEST(sc.skipped_delaunay == interior, name);
+      ++verified;
+    }
   }
+  BOOST_TEST(verified > 0u);
 }
 BOOST_AUTO_TEST_CASE(delaunay_prefilter_harmonic) { check_prefilter_is_exact<IP::Harmonic_energy>(); }
 BOOST_AUTO_TEST_CASE(delaunay_prefilter_conformal) {
