@@ -844,6 +844,31 @@ BOOST_AUTO_TEST_CASE(svg_layout_errors) {
   BOOST_CHECK(!fs::exists(dir + "/a.svg"));
 }
 
+// A Text_buffer streamed to a file (in pieces of ~1 MB) writes exactly the
+// text it builds in memory; an unopenable path is an error naming it.
+BOOST_AUTO_TEST_CASE(streamed_text_buffer_equals_the_in_memory_one) {
+  const std::string dir = fresh_dir("text_buffer");
+  IO::internal::Text_buffer memory, file(dir + "/t.txt");
+  BOOST_TEST_REQUIRE(file.is_open());
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1e3, 1e3);
+  for (int i = 0; i < 150000; ++i) { // ~5 MB: several pieces
+    const double x = u(rng);
+    const std::size_t k = rng() % 100000;
+    for (IO::internal::Text_buffer* b : {&memory, &file})
+      *b << "v " << x << ' ' << k << std::string(" -") << '\n';
+  }
+  std::string error;
+  BOOST_TEST(file.finish(error), error);
+  BOOST_TEST(memory.str().size() > 3000000u);
+  BOOST_TEST(slurp(dir + "/t.txt") == memory.str());
+  IO::internal::Text_buffer bad("/nonexistent_ip_io_dir/t.txt");
+  BOOST_TEST(!bad.is_open());
+  bad << "text" << 1.5;
+  BOOST_TEST(!bad.finish(error));
+  BOOST_TEST(error.find("cannot open '/nonexistent_ip_io_dir/t.txt'") != std::string::npos, error);
+}
+
 BOOST_AUTO_TEST_CASE(svg_layout_100k_faces) {
   const std::string dir = fresh_dir("svg_large");
   std::vector<std::array<double, 2>> uvs;

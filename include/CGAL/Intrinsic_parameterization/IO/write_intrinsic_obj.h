@@ -199,7 +199,12 @@ write_intrinsic_obj(const std::string& obj_path, const std::string& lengths_path
   }
 
   const std::string lengths_name = internal::file_name_part(lengths_path);
-  internal::Text_buffer obj;
+  std::string message;
+  internal::Text_buffer obj(obj_path);
+  if (!obj.is_open()) {
+    error = "write_intrinsic_obj: " + obj.open_error();
+    return false;
+  }
   obj << "# intrinsic triangulation: faces are intrinsic, their 3D edge lengths are in "
       << lengths_name << "\n"
       << "# (the straight 3D triangles below are not the intrinsic ones; written by "
@@ -218,7 +223,12 @@ write_intrinsic_obj(const std::string& obj_path, const std::string& lengths_path
           << t[2] + 1 << '/' << t[2] + 1 << '\n';
   }
 
-  internal::Text_buffer len;
+  if (!obj.finish(message)) {
+    error = "write_intrinsic_obj: " + message;
+    return false;
+  }
+
+  internal::Text_buffer len(lengths_path);
   len << "# intrinsic edge lengths of the triangulation in " << internal::file_name_part(obj_path)
       << "\n"
       << "# format: one edge per line 'i j length'; i, j = 0-based vertex indices (order of the "
@@ -229,9 +239,7 @@ write_intrinsic_obj(const std::string& obj_path, const std::string& lengths_path
   for (const auto& e : edge_lengths)
     len << std::get<0>(e) << ' ' << std::get<1>(e) << ' ' << std::get<2>(e) << '\n';
 
-  std::string message;
-  if (!internal::write_text_file(obj_path, obj.str(), message) ||
-      !internal::write_text_file(lengths_path, len.str(), message)) {
+  if (!len.finish(message)) {
     error = "write_intrinsic_obj: " + message;
     return false;
   }

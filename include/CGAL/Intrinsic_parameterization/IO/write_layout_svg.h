@@ -19,13 +19,13 @@
 #ifndef CGAL_INTRINSIC_PARAMETERIZATION_IO_WRITE_LAYOUT_SVG_H
 #define CGAL_INTRINSIC_PARAMETERIZATION_IO_WRITE_LAYOUT_SVG_H
 
+#include <CGAL/Intrinsic_parameterization/IO/file_utils.h>
+
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
-#include <fstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -119,11 +119,9 @@ inline std::string svg_label_number(double x) {
 
 // Appends an integer; a blank first when `separate` and the number does not
 // start with '-' (which separates by itself in SVG path data).
-inline void svg_append_int(std::string& out, long long x, bool separate) {
-  if (separate && x >= 0) out += ' ';
-  char buffer[24];
-  const auto r = std::to_chars(buffer, buffer + sizeof(buffer), x);
-  out.append(buffer, r.ptr);
+inline void svg_append_int(Text_buffer& out, long long x, bool separate) {
+  if (separate && x >= 0) out << ' ';
+  out << x;
 }
 
 // A length in file units, at most two decimals, no exponent, no trailing zeros.
@@ -319,67 +317,67 @@ write_layout_svg(const std::string& path, const std::vector<std::array<double, 2
   };
 
   // ---- output
-  std::string out;
-  out.reserve(64 * faces.size() + 1024);
+  internal::Text_buffer out(path);
+  if (!out.is_open()) return fail(out.open_error());
   auto num = [&](double px) { return internal::svg_units(px * U); }; // px -> file units
-  out += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
-         std::to_string(long(std::lround(W))) + "\" height=\"" +
-         std::to_string(long(std::lround(H))) + "\" viewBox=\"0 0 " + num(W) + " " + num(H) +
-         "\">\n";
-  out += "<!-- Intrinsic_parameterization UV layout: " + std::to_string(uvs.size()) +
-         " vertices, " + std::to_string(faces.size()) +
-         " intrinsic faces; coordinates in tenths of a pixel -->\n";
-  out += "<rect x=\"0\" y=\"0\" width=\"" + num(W) + "\" height=\"" + num(H) +
-         "\" fill=\"#ffffff\"/>\n";
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
+             std::to_string(long(std::lround(W))) + "\" height=\"" +
+             std::to_string(long(std::lround(H))) + "\" viewBox=\"0 0 " + num(W) + " " + num(H) +
+             "\">\n";
+  out << "<!-- Intrinsic_parameterization UV layout: " + std::to_string(uvs.size()) +
+             " vertices, " + std::to_string(faces.size()) +
+             " intrinsic faces; coordinates in tenths of a pixel -->\n";
+  out << "<rect x=\"0\" y=\"0\" width=\"" + num(W) + "\" height=\"" + num(H) +
+             "\" fill=\"#ffffff\"/>\n";
   const std::string seam = num(0.5);
-  out += "<g id=\"faces\" stroke-linejoin=\"round\" stroke-width=\"" + seam + "\">\n";
+  out << "<g id=\"faces\" stroke-linejoin=\"round\" stroke-width=\"" + seam + "\">\n";
   for (int b = 0; b <= nb; ++b) {
     const std::size_t begin = bin_start[std::size_t(b)], end = bin_start[std::size_t(b) + 1];
     if (begin == end) continue;
     const std::string color = bin_color(b);
-    out += "<path fill=\"" + color + "\" stroke=\"" + color + "\" d=\"";
+    out << "<path fill=\"" + color + "\" stroke=\"" + color + "\" d=\"";
     for (std::size_t k = begin; k < end; ++k) {
       const auto& t = faces[order[k]];
       const auto &a = q[t[0]], &p1 = q[t[1]], &p2 = q[t[2]];
-      out += 'M';
+      out << 'M';
       internal::svg_append_int(out, a[0], false);
       internal::svg_append_int(out, a[1], true);
-      out += 'l';
+      out << 'l';
       internal::svg_append_int(out, p1[0] - a[0], false);
       internal::svg_append_int(out, p1[1] - a[1], true);
       internal::svg_append_int(out, p2[0] - p1[0], true);
       internal::svg_append_int(out, p2[1] - p1[1], true);
-      out += 'z';
+      out << 'z';
     }
-    out += "\"/>\n";
+    out << "\"/>\n";
   }
-  out += "</g>\n";
+  out << "</g>\n";
 
   std::size_t input_count = 0;
   if (draw_input) {
-    out += "<path id=\"input_edges\" fill=\"none\" stroke=\"" +
-           internal::xml_escape(options.input_color) + "\" stroke-width=\"" + num(input_stroke_px) +
-           "\" stroke-linecap=\"round\" stroke-linejoin=\"round\" d=\"";
+    out << "<path id=\"input_edges\" fill=\"none\" stroke=\"" +
+               internal::xml_escape(options.input_color) + "\" stroke-width=\"" +
+               num(input_stroke_px) + "\" stroke-linecap=\"round\" stroke-linejoin=\"round\" d=\"";
     for (const auto& line : input_edge_polylines) {
       if (line.size() < 2) continue;
       ++input_count;
       std::array<long long, 2> prev = to_units(line[0]);
-      out += 'M';
+      out << 'M';
       internal::svg_append_int(out, prev[0], false);
       internal::svg_append_int(out, prev[1], true);
       bool any_segment = false;
       for (std::size_t i = 1; i < line.size(); ++i) {
         const std::array<long long, 2> cur = to_units(line[i]);
         if (cur == prev) continue;
-        if (!any_segment) out += 'l';
+        if (!any_segment) out << 'l';
         internal::svg_append_int(out, cur[0] - prev[0], any_segment);
         internal::svg_append_int(out, cur[1] - prev[1], true);
         prev = cur;
         any_segment = true;
       }
-      if (!any_segment) out += "l0 0";
+      if (!any_segment) out << "l0 0";
     }
-    out += "\"/>\n";
+    out << "\"/>\n";
   }
 
   std::size_t edge_count = 0;
@@ -394,32 +392,32 @@ write_layout_svg(const std::string& path, const std::vector<std::array<double, 2
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     edge_count = edges.size();
-    out += "<path id=\"intrinsic_edges\" fill=\"none\" stroke=\"" +
-           internal::xml_escape(options.intrinsic_color) + "\" stroke-width=\"" + num(stroke_px) +
-           "\" stroke-linecap=\"round\" d=\"";
+    out << "<path id=\"intrinsic_edges\" fill=\"none\" stroke=\"" +
+               internal::xml_escape(options.intrinsic_color) + "\" stroke-width=\"" +
+               num(stroke_px) + "\" stroke-linecap=\"round\" d=\"";
     for (const auto& e : edges) {
       const auto &a = q[e.first], &b = q[e.second];
-      out += 'M';
+      out << 'M';
       internal::svg_append_int(out, a[0], false);
       internal::svg_append_int(out, a[1], true);
-      out += 'l';
+      out << 'l';
       internal::svg_append_int(out, b[0] - a[0], false);
       internal::svg_append_int(out, b[1] - a[1], true);
     }
-    out += "\"/>\n";
+    out << "\"/>\n";
   }
 
   // ---- legend
   const double lx = S + font; // left of the legend column
   double y = 2.0 * font;
   auto text = [&](double x, double yy, const std::string& s, const char* extra = "") {
-    out += "<text x=\"" + num(x) + "\" y=\"" + num(yy) + "\"" + extra + ">" +
-           internal::xml_escape(s) + "</text>\n";
+    out << "<text x=\"" + num(x) + "\" y=\"" + num(yy) + "\"" + extra + ">" +
+               internal::xml_escape(s) + "</text>\n";
   };
-  out += "<g id=\"legend\" font-family=\"sans-serif\" font-size=\"" + num(font) +
-         "\" fill=\"#000000\">\n";
-  out += "<line x1=\"" + num(S) + "\" y1=\"0\" x2=\"" + num(S) + "\" y2=\"" + num(H) +
-         "\" stroke=\"#bbbbbb\" stroke-width=\"" + num(1) + "\"/>\n";
+  out << "<g id=\"legend\" font-family=\"sans-serif\" font-size=\"" + num(font) +
+             "\" fill=\"#000000\">\n";
+  out << "<line x1=\"" + num(S) + "\" y1=\"0\" x2=\"" + num(S) + "\" y2=\"" + num(H) +
+             "\" stroke=\"#bbbbbb\" stroke-width=\"" + num(1) + "\"/>\n";
   text(lx, y, options.colormap_label, " font-weight=\"bold\"");
   y += font;
   const double bar_w = 1.5 * font, bar_h = 0.45 * H;
@@ -427,15 +425,15 @@ write_layout_svg(const std::string& path, const std::vector<std::array<double, 2
   const std::string p_hi = internal::svg_label_number(options.upper_percentile);
   if (shaded && !finite.empty()) {
     const double cell = bar_h / nb;
-    out += "<g id=\"colorbar\">\n";
+    out << "<g id=\"colorbar\">\n";
     for (int b = 0; b < nb; ++b) // b = 0 at the bottom
-      out += "<rect x=\"" + num(lx) + "\" y=\"" + num(y + bar_h - (b + 1) * cell) + "\" width=\"" +
-             num(bar_w) + "\" height=\"" + num(cell * 1.02) + "\" fill=\"" + bin_color(b) +
-             "\"/>\n";
-    out += "<rect x=\"" + num(lx) + "\" y=\"" + num(y) + "\" width=\"" + num(bar_w) +
-           "\" height=\"" + num(bar_h) + "\" fill=\"none\" stroke=\"#333333\" stroke-width=\"" +
-           num(1) + "\"/>\n";
-    out += "</g>\n";
+      out << "<rect x=\"" + num(lx) + "\" y=\"" + num(y + bar_h - (b + 1) * cell) + "\" width=\"" +
+                 num(bar_w) + "\" height=\"" + num(cell * 1.02) + "\" fill=\"" + bin_color(b) +
+                 "\"/>\n";
+    out << "<rect x=\"" + num(lx) + "\" y=\"" + num(y) + "\" width=\"" + num(bar_w) +
+               "\" height=\"" + num(bar_h) + "\" fill=\"none\" stroke=\"#333333\" stroke-width=\"" +
+               num(1) + "\"/>\n";
+    out << "</g>\n";
     const double tx = lx + bar_w + 0.4 * font;
     if (s_hi > s_lo) {
       text(tx, y + 0.8 * font, internal::svg_label_number(s_hi) + " (p" + p_hi + ")");
@@ -456,18 +454,18 @@ write_layout_svg(const std::string& path, const std::vector<std::array<double, 2
     y += 2.5 * font;
   }
   if (non_finite > 0) {
-    out += "<rect x=\"" + num(lx) + "\" y=\"" + num(y - 0.8 * font) + "\" width=\"" + num(font) +
-           "\" height=\"" + num(font) + "\" fill=\"" + bin_color(nb) + "\"/>\n";
+    out << "<rect x=\"" + num(lx) + "\" y=\"" + num(y - 0.8 * font) + "\" width=\"" + num(font) +
+               "\" height=\"" + num(font) + "\" fill=\"" + bin_color(nb) + "\"/>\n";
     text(lx + 1.4 * font, y,
          "non-finite: " + std::to_string(non_finite) + (non_finite == 1 ? " face" : " faces"));
     y += 1.3 * font;
   }
   y += 0.7 * font;
   auto line_key = [&](const std::string& color, double width_px, const std::string& label) {
-    out += "<line x1=\"" + num(lx) + "\" y1=\"" + num(y - 0.35 * font) + "\" x2=\"" +
-           num(lx + 2 * font) + "\" y2=\"" + num(y - 0.35 * font) + "\" stroke=\"" +
-           internal::xml_escape(color) + "\" stroke-width=\"" + num(std::max(2.0, 3 * width_px)) +
-           "\"/>\n";
+    out << "<line x1=\"" + num(lx) + "\" y1=\"" + num(y - 0.35 * font) + "\" x2=\"" +
+               num(lx + 2 * font) + "\" y2=\"" + num(y - 0.35 * font) + "\" stroke=\"" +
+               internal::xml_escape(color) + "\" stroke-width=\"" +
+               num(std::max(2.0, 3 * width_px)) + "\"/>\n";
     text(lx + 2.5 * font, y, label);
     y += 1.3 * font;
   };
@@ -478,13 +476,10 @@ write_layout_svg(const std::string& path, const std::vector<std::array<double, 2
     line_key(options.input_color, input_stroke_px,
              "input edges (" + std::to_string(input_count) + ")");
   text(lx, y, std::to_string(faces.size()) + " faces");
-  out += "</g>\n</svg>\n";
+  out << "</g>\n</svg>\n";
 
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (!file) return fail("cannot open '" + path + "' for writing (does the directory exist?)");
-  file.write(out.data(), std::streamsize(out.size()));
-  file.close();
-  if (!file) return fail("error while writing '" + path + "'");
+  std::string message;
+  if (!out.finish(message)) return fail(message);
   return true;
 }
 

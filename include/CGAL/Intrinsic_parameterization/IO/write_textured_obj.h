@@ -148,7 +148,9 @@ bool write_textured_obj(const std::string& dir, const CGAL::Surface_mesh<Point_3
 
   const std::string obj_name = options.basename + ".obj";
   const std::string mtl_name = options.basename + ".mtl";
-  internal::Text_buffer obj;
+  const std::string obj_path = internal::join_path(dir, obj_name);
+  internal::Text_buffer obj(obj_path);
+  if (!obj.is_open()) return fail(obj.open_error());
   obj << "# Intrinsic_parameterization: mesh with per-vertex UVs\n";
   obj << "# vertices " << nv << " faces " << mesh.number_of_faces() << "\n";
   if (options.uv_scale_for_texture)
@@ -188,8 +190,7 @@ bool write_textured_obj(const std::string& dir, const CGAL::Surface_mesh<Point_3
       << "map_Kd " << options.texture_filename << "\n";
 
   std::string message;
-  const std::string obj_path = internal::join_path(dir, obj_name);
-  if (!internal::write_text_file(obj_path, obj.str(), message)) return fail(message);
+  if (!obj.finish(message)) return fail(message);
   const std::string mtl_path = internal::join_path(dir, mtl_name);
   if (!internal::write_text_file(mtl_path, mtl.str(), message)) return fail(message);
   if (options.write_texture) {
