@@ -28,6 +28,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -632,6 +633,91 @@ BOOST_AUTO_TEST_CASE(intrinsic_obj_writer_errors) {
   BOOST_CHECK(!fs::exists(obj));
   BOOST_CHECK(!write(good, dir + "/missing/i.obj", len, error));
   BOOST_CHECK(error.find("missing/i.obj") != std::string::npos);
+}
+
+// check_intrinsic_edges() names the issue a plain reference finds first:
+// the first duplicate in (edge, position) order, else the first face edge
+// without a length in face order, else the first listed edge in no face.
+BOOST_AUTO_TEST_CASE(intrinsic_edge_check_against_a_reference) {
+  typedef std::tuple<std::size_t, std::size_t, double> Edge;
+  typedef IO::internal::Intrinsic_edge_issue Issue;
+  auto reference = [](const std::vector<std::array<std::size_t, 3>>& faces,
+                      const std::vector<Edge>& edges) {
+    typedef std::pair<std::size_t, std::size_t> Key;
+    auto key = [](std::size_t a, std::size_t b) { return a < b ? Key(a, b) : Key(b, a); };
+    std::map<Key, std::vector<std::size_t>> at;
+    for (std::size_t e = 0; e < edges.size(); ++e)
+      at[key(std::get<0>(edges[e]), std::get<1>(edges[e]))].push_back(e);
+    Issue r;
+    for (const auto& kv : at)
+      if (kv.second.size() > 1) {
+        r.kind = Issue::Duplicate_edge;
+        r.item = kv.second[1];
+        r.other = kv.second[0];
+        r.i = kv.first.first;
+        r.j = kv.first.second;
+        return r;
+      }
+    std::vector<char> used(edges.size(), 0);
+    for (std::size_t f = 0; f < faces.size(); ++f)
+      for (int c = 0; c < 3; ++c) {
+        const auto it = at.find(key(faces[f][c], faces[f][(c + 1) % 3]));
+        if (it == at.end()) {
+          r.kind = Issue::Face_edge_without_length;
+          r.item = f;
+          r.i = faces[f][c];
+          r.j = faces[f][(c + 1) % 3];
+          return r;
+        }
+        used[it->second[0]] = 1;
+      }
+    for (std::size_t e = 0; e < edges.size(); ++e)
+      if (!used[e]) {
+        r.kind = Issue::Edge_not_in_faces;
+        r.item = e;
+        r.i = std::get<0>(edges[e]);
+        r.j = std::get<1>(edges[e]);
+        return r;
+      }
+    return r;
+  };
+  std::mt19937 rng(11);
+  std::size_t kinds[4] = {0, 0, 0, 0};
+  for (int round = 0; round < 2000; ++round) {
+    // a strip of triangles over n vertices, its edges shuffled, then damaged
+    const std::size_t n = 4 + rng() % 30;
+    std::vector<std::array<std::size_t, 3>> faces;
+    std::vector<Edge> edges;
+    for (std::size_t v = 0; v + 2 < n; ++v)
+      faces.push_back({v, v + 1, v + 2});
+    for (std::size_t v = 0; v + 1 < n; ++v)
+      edges.emplace_back(v, v + 1, 1.0);
+    for (std::size_t v = 0; v + 2 < n; ++v)
+      edges.emplace_back(v + 2, v, 1.0); // (either direction)
+    std::shuffle(edges.begin(), edges.end(), rng);
+    switch (rng() % 4) {
+    case 1: // a duplicate, possibly reversed
+      edges.push_back(edges[rng() % edges.size()]);
+      if (rng() % 2) std::swap(std::get<0>(edges.back()), std::get<1>(edges.back()));
+      std::swap(edges.back(), edges[rng() % edges.size()]);
+      break;
+    case 2: // a missing edge
+      edges.erase(edges.begin() + std::ptrdiff_t(rng() % edges.size()));
+      break;
+    case 3: // an extra edge
+      edges.emplace_back(0, n - 1, 2.0);
+      std::swap(edges.back(), edges[rng() % edges.size()]);
+      break;
+    }
+    const Issue a = IO::internal::check_intrinsic_edges(faces, edges);
+    const Issue b = reference(faces, edges);
+    ++kinds[a.kind];
+    BOOST_TEST_REQUIRE((a.kind == b.kind && a.item == b.item && a.i == b.i && a.j == b.j &&
+                        (a.kind != Issue::Duplicate_edge || a.other == b.other)),
+                       "round " << round);
+  }
+  for (std::size_t k : kinds)
+    BOOST_TEST(k > 100u); // every outcome occurs
 }
 
 BOOST_AUTO_TEST_CASE(intrinsic_obj_malformed_input) {

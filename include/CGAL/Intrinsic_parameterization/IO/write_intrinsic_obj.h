@@ -32,6 +32,7 @@
 #include <fstream>
 #include <iomanip>
 #include <locale>
+#include <numeric>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -57,37 +58,61 @@ struct Intrinsic_edge_issue {
 inline Intrinsic_edge_issue
 check_intrinsic_edges(const std::vector<std::array<std::size_t, 3>>& faces,
                       const std::vector<std::tuple<std::size_t, std::size_t, double>>& edges) {
-  typedef std::pair<std::size_t, std::size_t> Key;
-  auto key = [](std::size_t a, std::size_t b) { return a < b ? Key(a, b) : Key(b, a); };
-  // (key, position in the edge list), sorted by key then position
-  std::vector<std::pair<Key, std::size_t>> listed;
-  listed.reserve(edges.size());
-  for (std::size_t e = 0; e < edges.size(); ++e)
-    listed.emplace_back(key(std::get<0>(edges[e]), std::get<1>(edges[e])), e);
-  std::sort(listed.begin(), listed.end());
-  Intrinsic_edge_issue issue;
-  for (std::size_t k = 1; k < listed.size(); ++k)
-    if (listed[k].first == listed[k - 1].first) {
-      issue.kind = Intrinsic_edge_issue::Duplicate_edge;
-      issue.item = listed[k].second;
-      issue.other = listed[k - 1].second;
-      issue.i = listed[k].first.first;
-      issue.j = listed[k].first.second;
-      return issue;
+  // The listed edges grouped by lower endpoint (a counting sort; `first[a]`
+  // starts the group of a), each group sorted by (upper endpoint, position
+  // in the list): the order of sorting all (edge, position) pairs, made
+  // faster than one sort of everything, and looked up in the small group.
+  typedef std::pair<std::size_t, std::size_t> Entry; // (upper endpoint, position)
+  std::size_t nv = 0;
+  for (const auto& e : edges)
+    nv = (std::max)(nv, (std::max)(std::get<0>(e), std::get<1>(e)) + 1);
+  std::vector<std::size_t> first(nv + 1, 0);
+  for (const auto& e : edges)
+    ++first[(std::min)(std::get<0>(e), std::get<1>(e)) + 1];
+  std::partial_sum(first.begin(), first.end(), first.begin());
+  std::vector<Entry> listed(edges.size());
+  {
+    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      const std::size_t a = std::get<0>(edges[e]), b = std::get<1>(edges[e]);
+      listed[fill[(std::min)(a, b)]++] = Entry((std::max)(a, b), e);
     }
+  }
+  Intrinsic_edge_issue issue;
+  for (std::size_t a = 0; a < nv; ++a) {
+    const auto begin = listed.begin() + std::ptrdiff_t(first[a]);
+    const auto end = listed.begin() + std::ptrdiff_t(first[a + 1]);
+    std::sort(begin, end);
+    for (auto it = begin; it != end && it + 1 != end; ++it)
+      if (it->first == (it + 1)->first) {
+        issue.kind = Intrinsic_edge_issue::Duplicate_edge;
+        issue.item = (it + 1)->second;
+        issue.other = it->second;
+        issue.i = a;
+        issue.j = it->first;
+        return issue;
+      }
+  }
   std::vector<char> used(edges.size(), 0);
   for (std::size_t f = 0; f < faces.size(); ++f)
     for (int c = 0; c < 3; ++c) {
-      const Key k = key(faces[f][c], faces[f][(c + 1) % 3]);
-      auto it = std::lower_bound(listed.begin(), listed.end(), std::make_pair(k, std::size_t(0)));
-      if (it == listed.end() || it->first != k) {
+      const std::size_t i = faces[f][c], j = faces[f][(c + 1) % 3];
+      const std::size_t a = (std::min)(i, j), b = (std::max)(i, j);
+      std::size_t position = edges.size();
+      if (a < nv) {
+        const auto end = listed.begin() + std::ptrdiff_t(first[a + 1]);
+        const auto it =
+            std::lower_bound(listed.begin() + std::ptrdiff_t(first[a]), end, Entry(b, 0));
+        if (it != end && it->first == b) position = it->second;
+      }
+      if (position == edges.size()) {
         issue.kind = Intrinsic_edge_issue::Face_edge_without_length;
         issue.item = f;
-        issue.i = faces[f][c];
-        issue.j = faces[f][(c + 1) % 3];
+        issue.i = i;
+        issue.j = j;
         return issue;
       }
-      used[it->second] = 1;
+      used[position] = 1;
     }
   for (std::size_t e = 0; e < edges.size(); ++e)
     if (!used[e]) {
