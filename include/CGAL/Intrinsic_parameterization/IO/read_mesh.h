@@ -153,9 +153,6 @@ inline Validation_result diagnose_OFF(const std::string& path) {
 struct Soup_edge_use {
   std::size_t a, b, face, corner;
   bool forward;
-  bool operator<(const Soup_edge_use& o) const {
-    return std::tie(a, b, face, corner) < std::tie(o.a, o.b, o.face, o.corner);
-  }
 };
 
 // Checks of a polygon soup whose indices are in range: polygons with fewer
@@ -197,8 +194,8 @@ Validation_result check_polygon_soup(const std::vector<Point>& points,
 
   // All edge uses, grouped by undirected edge: sorted by (a, b, face,
   // corner), made by a counting sort on a (`first_use[a]` starts the uses
-  // of lower endpoint a) followed by a sort of each small group. Faster and
-  // more predictable than a hash map, and than one sort of everything.
+  // of lower endpoint a) followed by a sort of each small group on b. Faster
+  // and more predictable than a hash map, and than one sort of everything.
   std::vector<std::size_t> first_use(nv + 1, 0);
   for (const Soup_polygon& p : polygons)
     for (std::size_t k = 0; k < p.size(); ++k)
@@ -216,9 +213,20 @@ Validation_result check_polygon_soup(const std::vector<Point>& points,
       }
     }
   }
-  for (std::size_t a = 0; a < nv; ++a)
-    std::sort(uses.begin() + std::ptrdiff_t(first_use[a]),
-              uses.begin() + std::ptrdiff_t(first_use[a + 1]));
+  // (each group is filled in face and corner order, so a stable sort on the
+  // upper endpoint alone gives the order of (a, b, face, corner))
+  auto by_upper = [](const Soup_edge_use& x, const Soup_edge_use& y) { return x.b < y.b; };
+  for (std::size_t a = 0; a < nv; ++a) {
+    Soup_edge_use* const first = uses.data() + first_use[a];
+    Soup_edge_use* const last = uses.data() + first_use[a + 1];
+    if (last - first > 16) {
+      std::stable_sort(first, last, by_upper);
+      continue;
+    }
+    for (Soup_edge_use* x = first + (first != last ? 1 : 0); x < last; ++x) // insertion sort
+      for (Soup_edge_use* y = x; y != first && by_upper(*y, *(y - 1)); --y)
+        std::swap(*y, *(y - 1));
+  }
   auto group_end = [&](std::size_t g) {
     std::size_t e = g + 1;
     while (e < uses.size() && uses[e].a == uses[g].a && uses[e].b == uses[g].b)
@@ -269,7 +277,7 @@ Validation_result check_polygon_soup(const std::vector<Point>& points,
     const Soup_edge_use key{a, (std::max)(i, j), 0, 0, false};
     const std::size_t g = static_cast<std::size_t>(
         std::lower_bound(uses.begin() + std::ptrdiff_t(first_use[a]),
-                         uses.begin() + std::ptrdiff_t(first_use[a + 1]), key) -
+                         uses.begin() + std::ptrdiff_t(first_use[a + 1]), key, by_upper) -
         uses.begin());
     if (group_end(g) - g != 2) return nf;
     return uses[g].face == f ? uses[g + 1].face : uses[g].face;
