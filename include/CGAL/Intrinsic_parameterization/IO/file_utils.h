@@ -114,18 +114,9 @@ class Text_buffer {
 // Writes `content` to `path`; false with a message if it cannot.
 inline bool write_text_file(const std::string& path, const std::string& content,
                             std::string& error) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    error = "cannot open '" + path + "' for writing (does the directory exist?)";
-    return false;
-  }
-  out.write(content.data(), std::streamsize(content.size()));
-  out.close();
-  if (!out) {
-    error = "error while writing '" + path + "'";
-    return false;
-  }
-  return true;
+  Text_buffer file(path);
+  file << content;
+  return file.finish(error);
 }
 
 } // namespace internal

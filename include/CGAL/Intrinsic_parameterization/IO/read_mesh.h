@@ -14,6 +14,7 @@
 #define CGAL_INTRINSIC_PARAMETERIZATION_IO_READ_MESH_H
 
 #include <CGAL/Intrinsic_parameterization/IO/read_plain_soup.h>
+#include <CGAL/Intrinsic_parameterization/internal/group_by_key.h>
 #include <CGAL/Intrinsic_parameterization/validate_mesh.h>
 
 #include <CGAL/IO/OFF/File_scanner_OFF.h>
@@ -196,23 +197,19 @@ Validation_result check_polygon_soup(const std::vector<Point>& points,
   // corner), made by a counting sort on a (`first_use[a]` starts the uses
   // of lower endpoint a) followed by a sort of each small group on b. Faster
   // and more predictable than a hash map, and than one sort of everything.
-  std::vector<std::size_t> first_use(nv + 1, 0);
-  for (const Soup_polygon& p : polygons)
-    for (std::size_t k = 0; k < p.size(); ++k)
-      ++first_use[(std::min)(p[k], p[(k + 1) % p.size()]) + 1];
-  std::partial_sum(first_use.begin(), first_use.end(), first_use.begin());
-  std::vector<Soup_edge_use> uses(first_use[nv]);
-  {
-    std::vector<std::size_t> fill(first_use.begin(), first_use.end() - 1);
-    for (std::size_t f = 0; f < nf; ++f) {
-      const Soup_polygon& p = polygons[f];
-      for (std::size_t k = 0; k < p.size(); ++k) {
-        const std::size_t i = p[k], j = p[(k + 1) % p.size()];
-        uses[fill[(std::min)(i, j)]++] =
-            Soup_edge_use{(std::min)(i, j), (std::max)(i, j), f, k, i < j};
-      }
-    }
-  }
+  std::vector<Soup_edge_use> uses;
+  const std::vector<std::size_t> first_use = group_by_key(
+      nv,
+      [&](auto&& emit) {
+        for (std::size_t f = 0; f < nf; ++f) {
+          const Soup_polygon& p = polygons[f];
+          for (std::size_t k = 0; k < p.size(); ++k) {
+            const std::size_t i = p[k], j = p[(k + 1) % p.size()];
+            emit((std::min)(i, j), Soup_edge_use{(std::min)(i, j), (std::max)(i, j), f, k, i < j});
+          }
+        }
+      },
+      uses);
   // (each group is filled in face and corner order, so a stable sort on the
   // upper endpoint alone gives the order of (a, b, face, corner))
   auto by_upper = [](const Soup_edge_use& x, const Soup_edge_use& y) { return x.b < y.b; };
@@ -223,7 +220,8 @@ Validation_result check_polygon_soup(const std::vector<Point>& points,
       std::stable_sort(first, last, by_upper);
       continue;
     }
-    for (Soup_edge_use* x = first + (first != last ? 1 : 0); x < last; ++x) // insertion sort
+    // (insertion sort: std::stable_sort would allocate a buffer per group)
+    for (Soup_edge_use* x = first + (first != last ? 1 : 0); x < last; ++x)
       for (Soup_edge_use* y = x; y != first && by_upper(*y, *(y - 1)); --y)
         std::swap(*y, *(y - 1));
   }
@@ -285,18 +283,15 @@ Validation_result check_polygon_soup(const std::vector<Point>& points,
 
   // Vertex manifoldness: the faces around each vertex, joined across the
   // edges they share at that vertex, must form one fan.
-  std::vector<std::size_t> offset(nv + 1, 0);
-  for (const Soup_polygon& p : polygons)
-    for (std::size_t i : p)
-      ++offset[i + 1];
-  std::partial_sum(offset.begin(), offset.end(), offset.begin());
-  std::vector<std::size_t> incident(offset[nv]);
-  {
-    std::vector<std::size_t> fill(offset.begin(), offset.end() - 1);
-    for (std::size_t f = 0; f < nf; ++f)
-      for (std::size_t i : polygons[f])
-        incident[fill[i]++] = f; // sorted by face index
-  }
+  std::vector<std::size_t> incident; // sorted by face index around each vertex
+  const std::vector<std::size_t> offset = group_by_key(
+      nv,
+      [&](auto&& emit) {
+        for (std::size_t f = 0; f < nf; ++f)
+          for (std::size_t i : polygons[f])
+            emit(i, f);
+      },
+      incident);
   std::vector<std::size_t> parent;
   for (std::size_t v = 0; v < nv; ++v) {
     const std::size_t* first = incident.data() + offset[v];

@@ -24,6 +24,7 @@
 #define CGAL_INTRINSIC_PARAMETERIZATION_IO_WRITE_INTRINSIC_OBJ_H
 
 #include <CGAL/Intrinsic_parameterization/IO/file_utils.h>
+#include <CGAL/Intrinsic_parameterization/internal/group_by_key.h>
 
 #include <algorithm>
 #include <array>
@@ -32,7 +33,6 @@
 #include <fstream>
 #include <iomanip>
 #include <locale>
-#include <numeric>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -66,18 +66,16 @@ check_intrinsic_edges(const std::vector<std::array<std::size_t, 3>>& faces,
   std::size_t nv = 0;
   for (const auto& e : edges)
     nv = (std::max)(nv, (std::max)(std::get<0>(e), std::get<1>(e)) + 1);
-  std::vector<std::size_t> first(nv + 1, 0);
-  for (const auto& e : edges)
-    ++first[(std::min)(std::get<0>(e), std::get<1>(e)) + 1];
-  std::partial_sum(first.begin(), first.end(), first.begin());
-  std::vector<Entry> listed(edges.size());
-  {
-    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
-    for (std::size_t e = 0; e < edges.size(); ++e) {
-      const std::size_t a = std::get<0>(edges[e]), b = std::get<1>(edges[e]);
-      listed[fill[(std::min)(a, b)]++] = Entry((std::max)(a, b), e);
-    }
-  }
+  std::vector<Entry> listed;
+  const std::vector<std::size_t> first = CGAL::Intrinsic_parameterization::internal::group_by_key(
+      nv,
+      [&](auto&& emit) {
+        for (std::size_t e = 0; e < edges.size(); ++e) {
+          const std::size_t a = std::get<0>(edges[e]), b = std::get<1>(edges[e]);
+          emit((std::min)(a, b), Entry((std::max)(a, b), e));
+        }
+      },
+      listed);
   Intrinsic_edge_issue issue;
   for (std::size_t a = 0; a < nv; ++a) {
     const auto begin = listed.begin() + std::ptrdiff_t(first[a]);
