@@ -17,6 +17,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/io.h>
 
+#include <array>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -38,14 +39,17 @@ struct Options {
 
 struct Row {
   double t_opt = 0, t_sub = 0; // medians, seconds
+  // baseline: extraction from the unflipped triangulation (no crossing: the
+  // work that does not depend on the flips)
+  double t_sub0 = 0, rel_time0 = 0;
   double rel_time = 0, ratio = 0, per_200k = 0;
-  double t_trace = 0, t_slice = 0, t_vertices = 0; // medians of the phases
+  double t_input = 0, t_trace = 0, t_slice = 0, t_vertices = 0; // medians of the phases
   std::size_t crossings = 0, clamped = 0;
 };
 
 template <class Energy>
 bool run(const Mesh& mesh, const Options& opt, Row& row, std::string& error) {
-  std::vector<double> t_opt, t_sub, t_trace, t_slice, t_vert;
+  std::vector<double> t_opt, t_sub, t_input, t_trace, t_slice, t_vert;
   // optimization on fresh triangulations (built outside the timing)
   std::unique_ptr<IP::Intrinsic_triangulation<>> tr;
   std::unique_ptr<IP::Normal_coordinates<>> nc;
@@ -65,8 +69,21 @@ bool run(const Mesh& mesh, const Options& opt, Row& row, std::string& error) {
     }
     if (t_opt.back() > 1.0) break; // slow optimizations: one run is precise enough
   }
+  // the baseline, interleaved with the extraction of the result
+  IP::Intrinsic_triangulation<> tr0(mesh);
+  IP::Normal_coordinates<> nc0(tr0);
+  std::vector<double> t_sub0;
   total = 0;
   for (int k = 0; k < 50 && (k < opt.runs || total < opt.min_seconds); ++k) {
+    {
+      const auto t1 = bench::Clock::now();
+      const IP::Common_subdivision sub0 = IP::make_common_subdivision(mesh, tr0, nc0, r.uv);
+      t_sub0.push_back(bench::seconds_since(t1));
+      if (!sub0.is_valid()) {
+        error = "unflipped: " + sub0.error();
+        return false;
+      }
+    }
     const auto t1 = bench::Clock::now();
     const IP::Common_subdivision sub = IP::make_common_subdivision(mesh, *tr, *nc, r.uv);
     t_sub.push_back(bench::seconds_since(t1));
@@ -76,6 +93,7 @@ bool run(const Mesh& mesh, const Options& opt, Row& row, std::string& error) {
       return false;
     }
     const IP::Common_subdivision_statistics& st = sub.statistics();
+    t_input.push_back(st.seconds_input);
     t_trace.push_back(st.seconds_trace);
     t_slice.push_back(st.seconds_slice);
     t_vert.push_back(st.seconds_vertices);
@@ -85,10 +103,13 @@ bool run(const Mesh& mesh, const Options& opt, Row& row, std::string& error) {
   }
   row.t_opt = bench::median(t_opt);
   row.t_sub = bench::median(t_sub);
+  row.t_input = bench::median(t_input);
   row.t_trace = bench::median(t_trace);
   row.t_slice = bench::median(t_slice);
   row.t_vertices = bench::median(t_vert);
   row.rel_time = row.t_sub / row.t_opt;
+  row.t_sub0 = bench::median(t_sub0);
+  row.rel_time0 = row.t_sub0 / row.t_opt;
   row.per_200k = row.t_sub * 200000.0 / double(mesh.number_of_faces());
   return true;
 }
@@ -153,10 +174,12 @@ int main(int argc, char** argv) {
   std::ofstream csv;
   if (!csv_path.empty()) {
     csv.open(csv_path);
-    csv << "mesh,faces,energy,ok,t_opt,t_sub,rel_time,vertex_ratio,s_per_200k,t_trace,t_slice,"
-           "t_vertices,crossings,clamped,error\n";
+    csv << "mesh,faces,energy,ok,t_opt,t_sub,rel_time,t_sub0,rel_time0,vertex_ratio,s_per_200k,"
+           "t_input,t_trace,t_slice,t_vertices,crossings,clamped,error\n";
   }
-  std::map<std::string, std::vector<double>> rel, ratio, per;
+  std::map<std::string, std::vector<double>> rel, rel0, ratio, per;
+  // per energy: each phase's share of the extraction, one value per mesh
+  std::map<std::string, std::array<std::vector<double>, 4>> share;
   std::map<std::string, std::vector<std::string>> who;
   std::cout << std::setw(38) << std::left << "mesh" << std::right << std::setw(8) << "faces";
   for (const std::string& n : energies)
@@ -185,16 +208,21 @@ int main(int argc, char** argv) {
         error = "unknown energy";
       if (csv.is_open())
         csv << f.name << "," << f.faces << "," << e << "," << (ok ? 1 : 0) << "," << row.t_opt
-            << "," << row.t_sub << "," << row.rel_time << "," << row.ratio << "," << row.per_200k
-            << "," << row.t_trace << "," << row.t_slice << "," << row.t_vertices << ","
-            << row.crossings << "," << row.clamped << ",\"" << error << "\"" << std::endl;
+            << "," << row.t_sub << "," << row.rel_time << "," << row.t_sub0 << "," << row.rel_time0
+            << "," << row.ratio << "," << row.per_200k << "," << row.t_input << "," << row.t_trace
+            << "," << row.t_slice << "," << row.t_vertices << "," << row.crossings << ","
+            << row.clamped << ",\"" << error << "\"" << std::endl;
       if (!ok) {
         std::cout << std::setw(30) << "skipped";
         continue;
       }
       rel[e].push_back(row.rel_time);
+      rel0[e].push_back(row.rel_time0);
       ratio[e].push_back(row.ratio);
       per[e].push_back(row.per_200k);
+      const double phase[4] = {row.t_input, row.t_trace, row.t_slice, row.t_vertices};
+      for (int k = 0; k < 4; ++k)
+        share[e][k].push_back(row.t_sub > 0 ? phase[k] / row.t_sub : bench::NaN);
       who[e].push_back(f.name);
       std::ostringstream cell;
       cell << std::fixed << std::setprecision(4) << row.rel_time << "  " << std::setprecision(3)
@@ -220,7 +248,13 @@ int main(int argc, char** argv) {
               << bench::quantile(p, 1.0) << (p.empty() ? "" : " (" + who[n][imax_p] + ")") << "\n  "
               << std::setw(20) << ""
               << " vertex ratio mean " << mean(ratio[n]) << " median " << bench::median(ratio[n])
-              << " p95 " << bench::quantile(ratio[n], 0.95) << "  (" << q.size() << " meshes)\n";
+              << " p95 " << bench::quantile(ratio[n], 0.95) << "  (" << q.size() << " meshes)\n  "
+              << std::setw(20) << ""
+              << " baseline (unflipped triangulation, no crossing) / t_opt median "
+              << bench::median(rel0[n]) << "\n  " << std::setw(20) << ""
+              << " share of the extraction (medians): input " << bench::median(share[n][0])
+              << ", tracing " << bench::median(share[n][1]) << ", slicing "
+              << bench::median(share[n][2]) << ", vertices " << bench::median(share[n][3]) << "\n";
   }
   return 0;
 }

@@ -173,8 +173,8 @@ std::vector<Eigen::Vector2d> linear_uv(const Mesh& sm) {
 
 struct Report {
   std::size_t vertices = 0, faces = 0, crossings = 0, clamped = 0;
-  double ratio = 0, seconds = 0, s_trace = 0, s_slice = 0, s_mesh = 0, area_err = 0, length_err = 0,
-         energy_err = 0, uv_area_err = 0, max_surface_dist = 0, max_face_dist = 0,
+  double ratio = 0, seconds = 0, s_input = 0, s_trace = 0, s_slice = 0, s_mesh = 0, area_err = 0,
+         length_err = 0, energy_err = 0, uv_area_err = 0, max_surface_dist = 0, max_face_dist = 0,
          min_face_area = 1e300, unfold = 0;
   std::size_t bad_faces = 0, bad_locations = 0, bad_intrinsic_face = 0, bad_edges = 0;
 };
@@ -379,7 +379,16 @@ Report check_subdivision(const std::string& label, const Mesh& sm, const Tr& tr,
   rep.crossings = st.crossings;
   rep.ratio = st.vertex_ratio;
   rep.seconds = st.seconds;
+  rep.s_input = st.seconds_input;
   rep.s_trace = st.seconds_trace;
+  // the phases are consecutive intervals of the whole extraction
+  BOOST_TEST(st.seconds_input >= 0.0);
+  BOOST_TEST(st.seconds_trace >= 0.0);
+  BOOST_TEST(st.seconds_vertices >= 0.0);
+  BOOST_TEST(st.seconds_slice >= 0.0);
+  BOOST_TEST(std::abs(st.seconds_input + st.seconds_trace + st.seconds_vertices + st.seconds_slice -
+                      st.seconds) <= 1e-12 + 1e-12 * st.seconds,
+             label);
   rep.s_slice = st.seconds_slice;
   rep.s_mesh = st.seconds_vertices;
   rep.clamped = st.clamped_parameters;
@@ -393,8 +402,8 @@ void print(const std::string& label, const Report& r) {
             << "; errors: area " << r.area_err << ", lengths " << r.length_err << ", energy "
             << r.energy_err << ", uv area " << r.uv_area_err << ", unfold " << r.unfold
             << ", face dist " << r.max_face_dist << "; min face area " << r.min_face_area << "; "
-            << r.seconds << " s (trace " << r.s_trace << ", slice " << r.s_slice << ", vertices "
-            << r.s_mesh << ")" << std::endl;
+            << r.seconds << " s (input " << r.s_input << ", trace " << r.s_trace << ", slice "
+            << r.s_slice << ", vertices " << r.s_mesh << ")" << std::endl;
 }
 
 } // namespace

@@ -81,6 +81,9 @@ struct Common_subdivision_statistics {
   /// where crossings lie within rounding of each other; expected 0)
   std::size_t zero_area_faces = 0;
   double seconds = 0;          ///< whole extraction
+  /// checking the input mesh and UVs against the triangulation, allocating
+  /// the result and writing the input vertices into it
+  double seconds_input = 0;
   double seconds_trace = 0;    ///< tracing and placing the crossings
   double seconds_slice = 0;    ///< slicing intrinsic faces into pieces (the mesh connectivity)
   double seconds_vertices = 0; ///< positions, locations and UVs of the vertices
@@ -340,6 +343,7 @@ class Common_subdivision_builder {
     typedef std::chrono::steady_clock Clock;
     const auto t0 = Clock::now();
     if (!check_input()) return fail();
+    const auto t_in = Clock::now();
     if (!trace_all()) return fail();
     const auto t1 = Clock::now();
     if (!place_vertices()) return fail();
@@ -354,7 +358,8 @@ class Common_subdivision_builder {
     st.vertices = m_out.m_mesh.number_of_vertices();
     st.faces = m_out.m_mesh.number_of_faces();
     st.vertex_ratio = m_nv ? double(st.vertices) / double(m_nv) : 0.0;
-    st.seconds_trace = std::chrono::duration<double>(t1 - t0).count();
+    st.seconds_input = std::chrono::duration<double>(t_in - t0).count();
+    st.seconds_trace = std::chrono::duration<double>(t1 - t_in).count();
     st.seconds_vertices = std::chrono::duration<double>(t2 - t1).count();
     st.seconds_slice = std::chrono::duration<double>(t3 - t2).count();
     st.seconds = std::chrono::duration<double>(t3 - t0).count();
