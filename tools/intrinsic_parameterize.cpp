@@ -86,10 +86,10 @@ struct Cli_options {
   bool compare_baseline = false;
   int max_iterations = IP::Optimizer_options().max_iterations;
   double tolerance = IP::Optimizer_options().relative_energy_tolerance;
-  bool allow_degenerate = false, strict = false, quiet = false;
+  bool allow_degenerate = false, strict = false, repair = false, quiet = false;
   bool cut = true;                  ///< --cut auto (default) or none
   std::string seams_path;           ///< --seams FILE
-  bool fit_unit_square = true;      ///< --uv-scale fit (default) or raw (atlas mode)
+  bool fit_unit_square = true;      ///< --uv-scale fit (default) or raw
   std::vector<std::string> ignored; ///< flip options given with --no-flips
 };
 
@@ -191,11 +191,17 @@ po::options_description visible_options() {
      "cut along these edges instead: a CGAL selection file (3 lines, the edges as vertex index "
      "pairs on the third) or one 'i j' vertex index pair per line (indices of the mesh as read)")
     ("uv-scale", po::value<std::string>()->value_name("fit|raw"),
-     "atlas: fit (default) scales the packed layout into [0,1]^2, raw keeps the optimizers' "
-     "scale (stats.json gives the factor, uv_obj_scale)")
+     "fit (default): the UVs of uv.obj and intrinsic.obj are the layout (a disk's, or the "
+     "packed atlas) scaled into [0,1]^2, longest side 1; raw: the optimizers' scale, whose "
+     "energies uv_energy.py measures directly. stats.json reports energies in the optimizers' "
+     "scale and the factor (uv_obj_scale)")
     ("allow-degenerate", "accept exactly degenerate input triangles (they contribute 0)")
-    ("strict", "do not repair the input (no triangulation of polygons, no dropping of "
+    ("strict", "do not clean up the input (no triangulation of polygons, no dropping of "
                "isolated vertices)")
+    ("repair", "also apply CGAL's polygon soup repairs and report them: merge duplicate "
+               "points, remove degenerate and duplicate faces, reorient faces, split "
+               "non-manifold vertices and edges (a non-orientable surface stays refused; "
+               "vertex indices, e.g. of --seams, then refer to the repaired mesh)")
     ("quiet,q", "print nothing on success (errors still go to stderr)");
   // clang-format on
   return d;
@@ -310,6 +316,8 @@ Cli_options parse_command_line(int argc, char** argv, bool& help) {
     throw Usage_error{"--seams and --cut none exclude each other"};
   o.allow_degenerate = vm.count("allow-degenerate") > 0;
   o.strict = vm.count("strict") > 0;
+  o.repair = vm.count("repair") > 0;
+  if (o.strict && o.repair) throw Usage_error{"--strict and --repair exclude each other"};
   o.quiet = vm.count("quiet") > 0;
   return o;
 }
@@ -445,7 +453,10 @@ int run(Run_context& ctx) {
   }
 
   const auto t_export = Clock::now();
-  const IP::IO::Export_report rep = IP::IO::write_parameterization(cli.output_dir, res);
+  IP::IO::Export_options export_options;
+  export_options.fit_unit_square = cli.fit_unit_square;
+  const IP::IO::Export_report rep =
+      IP::IO::write_parameterization(cli.output_dir, res, export_options);
   info.seconds_export = seconds_since(t_export);
   info.seconds_total = seconds_since(ctx.start);
   info.status = IP::IO::stats_status(res, &rep, info.message);
@@ -689,6 +700,7 @@ int main(int argc, char** argv) {
     IP::Validation_options vopt;
     vopt.allow_degenerate_faces = cli.allow_degenerate;
     vopt.strict = cli.strict;
+    vopt.repair = cli.repair;
     // with --cut auto any orientable 2-manifold mesh is read; disks go on below
     IP::Validation_options read_options = vopt;
     read_options.require_disk = !cli.cut;

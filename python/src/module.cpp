@@ -648,7 +648,12 @@ py::object json_loads(const std::string& text) {
   return py::module_::import("json").attr("loads")(text);
 }
 
-py::dict write_parameterization(const Py_result& r, const std::string& dir) {
+py::dict write_parameterization(const Py_result& r, const std::string& dir,
+                                const std::string& uv_scale) {
+  if (uv_scale != "fit" && uv_scale != "raw")
+    throw py::value_error("uv_scale must be 'fit' or 'raw', got '" + uv_scale + "'");
+  IP::IO::Export_options export_options;
+  export_options.fit_unit_square = uv_scale == "fit";
   const Result& res = r.res();
   IP::IO::Run_information info = stats_information(r);
   IP::IO::Export_report rep;
@@ -662,7 +667,7 @@ py::dict write_parameterization(const Py_result& r, const std::string& dir) {
                   (ec ? ": " + ec.message() : std::string());
     } else {
       const auto t = Clock::now();
-      rep = IP::IO::write_parameterization(dir, res);
+      rep = IP::IO::write_parameterization(dir, res, export_options);
       info.seconds_export = seconds_since(t);
       info.status = IP::IO::stats_status(res, &rep, info.message);
       IP::IO::write_text_file((std::filesystem::path(dir) / "stats.json").string(),
@@ -678,6 +683,9 @@ py::dict write_parameterization(const Py_result& r, const std::string& dir) {
   d["warnings"] = rep.warnings;
   d["uv_obj_is_common_subdivision"] = rep.uv_obj_is_common_subdivision;
   d["uv_obj_energy"] = rep.uv_obj_energy.reported;
+  d["uv_obj_scale"] = rep.uv_transform.scale;
+  d["uv_obj_origin"] = py::make_tuple(rep.uv_transform.origin[0], rep.uv_transform.origin[1]);
+  d["uv_obj_inverted_triangles"] = rep.uv_obj_inverted_triangles;
   return d;
 }
 
@@ -1050,13 +1058,17 @@ propagates, after stopping the run. )doc") +
           .c_str());
 
   m.def("write_parameterization", &write_parameterization, py::arg("result"), py::arg("directory"),
-        R"doc(write_parameterization(result, directory) -> dict
+        py::arg("uv_scale") = "fit",
+        R"doc(write_parameterization(result, directory, uv_scale="fit") -> dict
 
 Writes the command-line tool's files for `result` into `directory` (created
 if missing): uv.obj + uv.mtl (+ checker.png) with the common subdivision,
 intrinsic.obj + intrinsic_lengths.txt when edges were flipped, layout.svg and
-stats.json. Returns a dict: files (names written), warnings,
-uv_obj_is_common_subdivision, uv_obj_energy. Raises ValueError for a
+stats.json. uv_scale="fit" writes the layout fitted into [0,1]^2 (longest
+side 1), "raw" the optimizer's scale. Returns a dict: files (names written),
+warnings, uv_obj_is_common_subdivision, uv_obj_energy (optimizer's scale),
+uv_obj_scale and uv_obj_origin (vt = scale * (uv - origin)),
+uv_obj_inverted_triangles. Raises ValueError for a
 directory that cannot be created, RuntimeError when a file cannot be
 written; needs a result computed with common_subdivision=True.)doc");
   py::class_<Py_atlas>(m, "Atlas", R"doc(The result of parameterize_atlas().

@@ -12,8 +12,15 @@ tool's arguments. Checks:
   - on success: stats.json is strict JSON (no NaN/Infinity), status "ok",
     every file it lists exists and is non-empty, the required files are
     there; uv_energy.py on DIR/uv.obj gives stats.json's "uv_obj_energy"
-    within 1e-9 relative, and also "energy" when "uv_obj_exact" (no flip,
-    or uv.obj is the common subdivision); V, F, the surface area and the
+    within 1e-9 relative (its vt mapped back by stats.json's uv_obj_scale and
+    uv_obj_origin to the optimizer's scale), and also "energy" when
+    "uv_obj_exact" (no flip, or uv.obj is the common subdivision); uv.obj
+    imports as a viewer reads it (vt in [0,1] when fitted, one vn per v,
+    v/vt/vn faces in range, material and texture resolve); with --surface
+    ORIG, uv_energy.py --surface confirms area and on-surface checks; with
+    --atlas, the atlas's stats (per chart: its group chart_<c> of uv.obj,
+    mapped back by the chart's offset and scale, has the chart's
+    uv_obj_energy); V, F, the surface area and the
     inverted-triangle count agree with the evaluator; --no-flips runs made
     no flip; the baseline's relative energy is energy / baseline energy;
     with --expect-no-worse the energy is not above the baseline's.
@@ -55,6 +62,153 @@ def close(a, b, tol=REL_TOL):
     return abs(a - b) <= tol * max(abs(a), abs(b), 1e-300)
 
 
+def python3():
+    return "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
+
+
+def evaluate(evaluator, obj, surface=None):
+    """uv_energy.py on obj (with --surface): its JSON, or None."""
+    cmd = [python3(), evaluator] + (["--surface", surface] if surface else []) + [obj]
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True, timeout=600)
+    if not check(r.returncode == 0, "uv_energy.py runs on " + os.path.basename(obj)):
+        sys.stdout.write(r.stderr)
+        return None
+    return json.loads(r.stdout)  # may contain Infinity (symmetric Dirichlet)
+
+
+def mapped_back(src, dst, transforms, group=None):
+    """Copy of the OBJ src with vt = (vt_file - offset) / scale, where
+    transforms(group name) gives (scale, offset) of the vt of that group's
+    faces (vt referenced by faces of several groups: the first wins); with
+    `group`, only that group's faces are kept."""
+    lines = open(src).read().split("\n")
+    vts, faces, current, owner = [], [], None, {}
+    for ln in lines:
+        t = ln.split()
+        if not t:
+            continue
+        if t[0] == "vt":
+            vts.append((float(t[1]), float(t[2])))
+        elif t[0] == "g":
+            current = t[1] if len(t) > 1 else None
+        elif t[0] == "f":
+            if group is None or current == group:
+                faces.append(ln)
+            for c in t[1:]:
+                owner.setdefault(int(c.split("/")[1]) - 1, current)
+    out = []
+    k = 0
+    for ln in lines:
+        t = ln.split()
+        if t and t[0] == "vt":
+            scale, off = transforms(owner.get(k))
+            out.append("vt %.17g %.17g" % ((vts[k][0] - off[0]) / scale,
+                                           (vts[k][1] - off[1]) / scale))
+            k += 1
+        elif t and t[0] == "f":
+            continue
+        else:
+            out.append(ln)
+    open(dst, "w").write("\n".join(out + faces) + "\n")
+
+
+def check_viewer_import(out, fitted):
+    """uv.obj as a viewer imports it."""
+    v = vt = vn = 0
+    lo, hi = float("inf"), -float("inf")
+    mtllib = usemtl = None
+    corners_ok = True
+    face_corners = []
+    for ln in open(os.path.join(out, "uv.obj")):
+        t = ln.split()
+        if not t:
+            continue
+        if t[0] == "v":
+            v += 1
+        elif t[0] == "vt":
+            vt += 1
+            lo = min(lo, float(t[1]), float(t[2]))
+            hi = max(hi, float(t[1]), float(t[2]))
+        elif t[0] == "vn":
+            vn += 1
+        elif t[0] == "f":
+            face_corners.append(t[1:])
+        elif t[0] == "mtllib":
+            mtllib = t[1]
+        elif t[0] == "usemtl":
+            usemtl = t[1]
+    for corners in face_corners:
+        for c in corners:
+            idx = c.split("/")
+            corners_ok = corners_ok and len(idx) == 3 and \
+                1 <= int(idx[0]) <= v and 1 <= int(idx[1]) <= vt and 1 <= int(idx[2]) <= vn
+    check(vn == v, "viewer: one vn per vertex (%d vn, %d v)" % (vn, v))
+    check(corners_ok, "viewer: every face corner is v/vt/vn in range")
+    if fitted:
+        check(lo >= 0 and hi <= 1, "viewer: every vt in [0,1] (%r .. %r)" % (lo, hi))
+    if not check(mtllib is not None and os.path.isfile(os.path.join(out, mtllib)),
+                 "viewer: mtllib %r resolves" % mtllib):
+        return
+    material, texture, current = False, None, None
+    for ln in open(os.path.join(out, mtllib)):
+        t = ln.split()
+        if len(t) >= 2 and t[0] == "newmtl":
+            current = t[1]
+            material = material or current == usemtl
+        if len(t) >= 2 and t[0] == "map_Kd" and current == usemtl:
+            texture = t[1]
+    check(material, "viewer: usemtl %r is defined in %s" % (usemtl, mtllib))
+    check(texture is not None and os.path.isfile(os.path.join(out, texture)),
+          "viewer: map_Kd %r resolves" % texture)
+
+
+def check_atlas(a, out, stats):
+    """The atlas's stats.json against uv.obj, chart by chart."""
+    check(stats.get("status") == "ok", "status is ok (%r)" % stats.get("status"))
+    charts = stats.get("charts_detail", [])
+    check(len(charts) == stats.get("charts") and len(charts) >= 1, "%d charts" % len(charts))
+    fitted = stats.get("uv_obj_scale") != 1
+    check_viewer_import(out, fitted)
+    key = ENERGY_KEYS.get(stats.get("energy_name"))
+    by_group = {"chart_%d" % c["chart"]: c for c in charts}
+
+    def transform(group):
+        c = by_group.get(group)
+        return (c["scale"], c["offset"]) if c else (1.0, (0.0, 0.0))
+
+    inverted = 0
+    for c in charts:
+        if not c["packed"]:
+            continue
+        tmp = os.path.join(out, ".check_chart_%d.obj" % c["chart"])
+        mapped_back(os.path.join(out, "uv.obj"), tmp, transform, "chart_%d" % c["chart"])
+        ev = evaluate(a.evaluator, tmp)
+        os.remove(tmp)
+        if ev is None:
+            continue
+        check(close(c.get("uv_obj_energy"), ev.get(key)),
+              "chart %d: uv_obj_energy %r == uv_energy.py %r on its group mapped back"
+              % (c["chart"], c.get("uv_obj_energy"), ev.get(key)))
+        check(close(c["surface_area"], ev["area_3d"]),
+              "chart %d: surface area %r == evaluator's %r" % (c["chart"], c["surface_area"],
+                                                            ev["area_3d"]))
+        inverted += ev["inverted"]
+    ev = evaluate(a.evaluator, os.path.join(out, "uv.obj"), a.surface)
+    if ev is None:
+        return finish()
+    check(stats.get("uv_obj_inverted_triangles") == ev["inverted"],
+          "uv_obj_inverted_triangles %r == evaluator's %r on uv.obj"
+          % (stats.get("uv_obj_inverted_triangles"), ev["inverted"]))
+    if a.surface:
+        check(ev.get("area_rel_err", 1) <= 1e-9,
+              "uv.obj has the input's area (relative error %r)" % ev.get("area_rel_err"))
+        check(ev.get("max_dist_to_surface_rel", 1) <= 1e-9,
+              "uv.obj lies on the input surface (%r of the bounding box)"
+              % ev.get("max_dist_to_surface_rel"))
+    return finish()
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--tool", required=True)
@@ -63,6 +217,8 @@ def main():
     ap.add_argument("--output")
     ap.add_argument("--expect-stderr")
     ap.add_argument("--expect-no-worse", action="store_true")
+    ap.add_argument("--surface", help="the input mesh (OFF) for uv_energy.py --surface")
+    ap.add_argument("--atlas", action="store_true", help="the output is an atlas")
     ap.add_argument("args", nargs=argparse.REMAINDER)
     a = ap.parse_args()
     args = a.args[1:] if a.args and a.args[0] == "--" else a.args
@@ -98,7 +254,8 @@ def main():
         check(False, "stats.json is valid strict JSON (%s)" % e)
         return finish()
     check(True, "stats.json is valid strict JSON")
-    check(stats.get("status") == "ok", "status is ok (%r)" % stats.get("status"))
+    if not a.atlas:
+        check(stats.get("status") == "ok", "status is ok (%r)" % stats.get("status"))
 
     files = stats.get("files", [])
     required = ["uv.obj", "uv.mtl", "layout.svg", "stats.json"]
@@ -109,15 +266,36 @@ def main():
     for name in files:
         path = os.path.join(out, name)
         check(os.path.isfile(path) and os.path.getsize(path) > 0, name + " exists, non-empty")
+    if a.atlas:
+        return check_atlas(a, out, stats)
 
-    ev_run = subprocess.run(["/usr/bin/python3" if os.path.exists("/usr/bin/python3")
-                             else sys.executable, a.evaluator, os.path.join(out, "uv.obj")],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            universal_newlines=True, timeout=600)
-    if not check(ev_run.returncode == 0, "uv_energy.py runs on uv.obj"):
-        sys.stdout.write(ev_run.stderr)
+    scale = stats.get("uv_obj_scale", 1.0)
+    origin = stats.get("uv_obj_origin", [0.0, 0.0])
+    check(isinstance(scale, (int, float)) and scale > 0, "uv_obj_scale %r > 0" % scale)
+    check_viewer_import(out, scale != 1)
+    obj = os.path.join(out, "uv.obj")
+    if scale != 1 or origin != [0.0, 0.0]:
+        # vt = scale * (uv - origin): back to the optimizer's scale
+        back = os.path.join(out, ".check_uv_raw.obj")
+        mapped_back(obj, back, lambda g: (scale, (-scale * origin[0], -scale * origin[1])))
+        ev = evaluate(a.evaluator, back)
+        os.remove(back)
+    else:
+        ev = evaluate(a.evaluator, obj)
+    if ev is None:
         return finish()
-    ev = json.loads(ev_run.stdout)  # may contain Infinity (symmetric Dirichlet)
+    ev_file = evaluate(a.evaluator, obj, a.surface)
+    if ev_file is None:
+        return finish()
+    check(stats.get("uv_obj_inverted_triangles") == ev_file["inverted"],
+          "uv_obj_inverted_triangles %r == evaluator's %r on uv.obj as written"
+          % (stats.get("uv_obj_inverted_triangles"), ev_file["inverted"]))
+    if a.surface:
+        check(ev_file.get("area_rel_err", 1) <= 1e-9,
+              "uv.obj has the input's area (relative error %r)" % ev_file.get("area_rel_err"))
+        check(ev_file.get("max_dist_to_surface_rel", 1) <= 1e-9,
+              "uv.obj lies on the input surface (%r of the bounding box)"
+              % ev_file.get("max_dist_to_surface_rel"))
     key = ENERGY_KEYS.get(stats.get("energy_name"))
     if not check(key is not None, "known energy name %r" % stats.get("energy_name")):
         return finish()

@@ -129,6 +129,19 @@ foreach(file multiple_boundaries.off nonzero_genus.off disk_and_torus.off no_bou
   ip_cli_expect(atlas_${stem} EXPECT 0 FILES uv.obj uv.mtl stats.json
                 ARGS ${_ip_cli_bad}/${file} --quiet --output @OUT@)
 endforeach()
+# --repair: CGAL's soup repairs make these valid (and say so); a
+# non-orientable surface stays refused
+foreach(file non_manifold_vertex.off non_manifold_edge.off inconsistent_orientation.off)
+  get_filename_component(stem ${file} NAME_WE)
+  ip_cli_expect(repair_${stem} EXPECT 0 STDERR "repair: " FILES uv.obj stats.json
+                ARGS ${_ip_cli_bad}/${file} --repair --output @OUT@)
+endforeach()
+ip_cli_expect(repair_refuses_non_orientable EXPECT 1 STDERR "INCONSISTENT_ORIENTATION: the surface is not orientable"
+              NO_OUTPUT ARGS ${_ip_cli_bad}/non_orientable.off --repair --output @OUT@)
+ip_cli_expect(bad_non_orientable EXPECT 1 STDERR "INCONSISTENT_ORIENTATION" NO_OUTPUT
+              ARGS ${_ip_cli_bad}/non_orientable.off --output @OUT@)
+ip_cli_expect(usage_strict_and_repair EXPECT 2 STDERR "--strict and --repair exclude each other"
+              ARGS ${_ip_cli_mesh} --strict --repair --output @OUT@)
 ip_cli_expect(atlas_seams_not_an_edge EXPECT 1 STDERR "are not joined by an edge" NO_OUTPUT
               ARGS ${_ip_cli_bad}/disk_and_torus.off --seams ${CMAKE_CURRENT_LIST_DIR}/data/seams/not_an_edge.txt
                    --output @OUT@)
@@ -187,13 +200,21 @@ if(NOT _ip_cli_have_numpy OR NOT EXISTS ${_ip_cli_uv_energy})
   return()
 endif()
 
-# ip_cli_check(NAME [NO_WORSE] ARGS a...): the tool on ARGS + --output DIR
-# must succeed and its outputs must pass check_cli_output.py.
+# ip_cli_check(NAME [NO_WORSE] [ATLAS] [SURFACE mesh.off] ARGS a...): the tool
+# on ARGS + --output DIR must succeed and its outputs must pass
+# check_cli_output.py (ATLAS: an atlas's outputs; SURFACE: uv_energy.py
+# --surface checks uv.obj against that input).
 function(ip_cli_check name)
-  cmake_parse_arguments(A "NO_WORSE" "" "ARGS" ${ARGN})
+  cmake_parse_arguments(A "NO_WORSE;ATLAS" "SURFACE" "ARGS" ${ARGN})
   set(extra)
   if(A_NO_WORSE)
-    set(extra --expect-no-worse)
+    list(APPEND extra --expect-no-worse)
+  endif()
+  if(A_ATLAS)
+    list(APPEND extra --atlas)
+  endif()
+  if(A_SURFACE)
+    list(APPEND extra --surface ${A_SURFACE})
   endif()
   add_test(NAME cli_check_${name}
            COMMAND ${_ip_cli_python} ${CMAKE_CURRENT_LIST_DIR}/check_cli_output.py
@@ -215,6 +236,25 @@ foreach(energy harmonic conformal symmetric-dirichlet arap)
                  ARGS ${_ip_cli_mesh} --energy ${energy} --compare-baseline --quiet)
   endif()
 endforeach()
+# the optimizer's own scale (--uv-scale raw) and the on-surface check
+ip_cli_check(symmetric-dirichlet_uv_scale_raw SURFACE ${_ip_cli_mesh}
+             ARGS ${_ip_cli_mesh} --uv-scale raw --quiet)
+# atlases: a genus-2 surface and a closed genus-0 mesh with every energy, a
+# disk with holes; uv.obj chart by chart against uv_energy.py, on the input
+# surface with its area
+set(_ip_cli_g2 ${CMAKE_CURRENT_LIST_DIR}/data/closed/cgal_double_torus_g2.off)
+set(_ip_cli_bear ${CMAKE_CURRENT_LIST_DIR}/data/closed/cgal_bear.off)
+foreach(energy harmonic conformal symmetric-dirichlet arap)
+  ip_cli_check(atlas_genus2_${energy} ATLAS SURFACE ${_ip_cli_g2}
+               ARGS ${_ip_cli_g2} --energy ${energy} --quiet)
+  ip_cli_check(atlas_bear_${energy} ATLAS SURFACE ${_ip_cli_bear}
+               ARGS ${_ip_cli_bear} --energy ${energy} --quiet)
+endforeach()
+ip_cli_check(atlas_bear_seams ATLAS SURFACE ${_ip_cli_bear}
+             ARGS ${_ip_cli_bear} --seams ${CMAKE_CURRENT_LIST_DIR}/data/closed/cgal_bear.dac.selection.txt
+                  --quiet)
+ip_cli_check(atlas_holes ATLAS SURFACE ${_ip_cli_bad}/multiple_boundaries.off
+             ARGS ${_ip_cli_bad}/multiple_boundaries.off --quiet)
 ip_cli_check(symmetric-dirichlet_greedy NO_WORSE
              ARGS ${_ip_cli_mesh} --order greedy --compare-baseline --quiet)
 ip_cli_check(symmetric-dirichlet_random NO_WORSE

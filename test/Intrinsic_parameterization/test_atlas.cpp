@@ -19,14 +19,18 @@
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
+#include <CGAL/boost/graph/Seam_mesh.h>
 #include <CGAL/boost/graph/generators.h>
 #include <CGAL/intersections.h>
 
 #include "test_support.h"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -264,4 +268,181 @@ BOOST_AUTO_TEST_CASE(user_seams_must_leave_disks) {
   BOOST_TEST(atlas.message.find("chart 0") != std::string::npos, atlas.message);
   BOOST_TEST(atlas.message.find("not a disk") != std::string::npos, atlas.message);
   BOOST_TEST(atlas.message.find("closed") != std::string::npos, atlas.message);
+}
+
+// A Seam_mesh is an atlas input: a torus cut along one meridian and one
+// longitude is one disk chart, with the seams the Seam_mesh holds.
+BOOST_AUTO_TEST_CASE(seam_mesh_input) {
+  Mesh t = torus(12, 6);
+  typedef Mesh::Property_map<Mesh::Edge_index, bool> Seam_edge_pmap;
+  typedef Mesh::Property_map<Mesh::Vertex_index, bool> Seam_vertex_pmap;
+  Seam_edge_pmap se = t.add_property_map<Mesh::Edge_index, bool>("e:on_seam", false).first;
+  Seam_vertex_pmap sv = t.add_property_map<Mesh::Vertex_index, bool>("v:on_seam", false).first;
+  CGAL::Seam_mesh<Mesh, Seam_edge_pmap, Seam_vertex_pmap> seam(t, se, sv);
+  const auto vertex = [](int i, int j) { return Mesh::Vertex_index(i * 6 + j); };
+  for (int i = 0; i < 12; ++i) // the longitude j = 0
+    seam.add_seam(vertex(i, 0), vertex((i + 1) % 12, 0));
+  for (int j = 0; j < 6; ++j) // the meridian i = 0
+    seam.add_seam(vertex(0, j), vertex(0, (j + 1) % 6));
+  BOOST_TEST_REQUIRE(seam.number_of_seam_edges() == 18u);
+  const auto atlas = IP::parameterize_atlas(seam, IP::Symmetric_Dirichlet_energy());
+  BOOST_TEST_REQUIRE(atlas.ok, atlas.message);
+  BOOST_TEST(atlas.charts.size() == 1u);
+  BOOST_TEST(atlas.seam_edges == 18u);
+  BOOST_TEST(atlas.charts[0].result.inverted_triangles == 0u);
+  // the chart's boundary is the seams, cut open: 2 x 18 boundary edges
+  std::size_t border = 0;
+  for (auto e : atlas.charts[0].chart.mesh.edges())
+    border += atlas.charts[0].chart.mesh.is_border(e) ? 1 : 0;
+  BOOST_TEST(border == 36u);
+}
+
+namespace {
+
+// uv.obj read as a viewer reads it: v, vt, vn, f a/b/c, mtllib, usemtl, g.
+struct Viewer_obj {
+  std::size_t v = 0, vt = 0, vn = 0, faces = 0, bad_faces = 0, groups = 0;
+  double vt_min = 1e300, vt_max = -1e300;
+  std::string mtllib, usemtl;
+};
+
+Viewer_obj import_like_a_viewer(const std::string& path) {
+  Viewer_obj o;
+  std::ifstream in(path);
+  BOOST_TEST_REQUIRE(bool(in), "cannot open " << path);
+  std::vector<std::string> face_lines;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream is(line);
+    std::string tag;
+    is >> tag;
+    if (tag == "v") {
+      ++o.v;
+    } else if (tag == "vt") {
+      double u = 0, w = 0;
+      is >> u >> w;
+      ++o.vt;
+      o.vt_min = std::min({o.vt_min, u, w});
+      o.vt_max = std::max({o.vt_max, u, w});
+    } else if (tag == "vn") {
+      ++o.vn;
+    } else if (tag == "f") {
+      face_lines.push_back(line.substr(1));
+    } else if (tag == "mtllib") {
+      is >> o.mtllib;
+    } else if (tag == "usemtl") {
+      is >> o.usemtl;
+    } else if (tag == "g") {
+      ++o.groups;
+    }
+  }
+  for (const std::string& f : face_lines) { // every corner v/vt/vn, all in range
+    std::istringstream is(f);
+    std::string corner;
+    int corners = 0;
+    bool ok = true;
+    while (is >> corner) {
+      ++corners;
+      std::size_t a = 0, b = 0, c = 0;
+      char s1 = 0, s2 = 0;
+      std::istringstream cs(corner);
+      ok = ok && bool(cs >> a >> s1 >> b >> s2 >> c) && s1 == '/' && s2 == '/' && a >= 1 &&
+           a <= o.v && b >= 1 && b <= o.vt && c >= 1 && c <= o.vn;
+    }
+    ++o.faces;
+    if (!ok || corners != 3) ++o.bad_faces;
+  }
+  return o;
+}
+
+// The material named by usemtl exists in the mtllib file, and its map_Kd file exists.
+void check_material(const std::filesystem::path& dir, const Viewer_obj& o) {
+  BOOST_TEST_REQUIRE(!o.mtllib.empty());
+  std::ifstream mtl(dir / o.mtllib);
+  BOOST_TEST_REQUIRE(bool(mtl), "mtllib " << o.mtllib << " does not resolve");
+  bool defined = false;
+  std::string current, texture;
+  for (std::string line; std::getline(mtl, line);) {
+    std::istringstream is(line);
+    std::string tag, value;
+    is >> tag >> value;
+    if (tag == "newmtl") current = value;
+    if (tag == "newmtl" && value == o.usemtl) defined = true;
+    if (tag == "map_Kd" && current == o.usemtl) texture = value;
+  }
+  BOOST_TEST(defined, "usemtl " << o.usemtl << " is not defined in " << o.mtllib);
+  BOOST_TEST_REQUIRE(!texture.empty());
+  if (IP::IO::checker_png_supported())
+    BOOST_TEST(std::filesystem::is_regular_file(dir / texture), "map_Kd " << texture);
+}
+
+} // namespace
+
+// What a viewer imports: the atlas of a closed mesh and a single disk (both
+// fitted into [0,1]^2 by default), every vt in [0,1] with the longest side
+// reaching 1 (a disk) or the gutter (an atlas), one vn per vertex, every
+// face v/vt/vn in range, the material and its texture resolve; uv.obj's
+// inverted count is the one written.
+BOOST_AUTO_TEST_CASE(viewer_import_of_the_outputs) {
+  const std::filesystem::path root =
+      std::filesystem::temp_directory_path() / "ip_test_atlas_viewer";
+  std::filesystem::remove_all(root);
+  {
+    const Mesh m = icosphere();
+    const auto atlas = IP::parameterize_atlas(m, IP::Symmetric_Dirichlet_energy());
+    BOOST_TEST_REQUIRE(atlas.ok, atlas.message);
+    const std::filesystem::path dir = root / "atlas";
+    std::filesystem::create_directories(dir);
+    const IP::IO::Export_report rep = IP::IO::write_atlas(dir.string(), atlas);
+    BOOST_TEST_REQUIRE(rep.ok, rep.message);
+    const Viewer_obj o = import_like_a_viewer((dir / "uv.obj").string());
+    BOOST_TEST(o.vt == o.v);
+    BOOST_TEST(o.vn == o.v);
+    BOOST_TEST(o.bad_faces == 0u);
+    BOOST_TEST(o.groups == atlas.charts.size());
+    BOOST_TEST(o.vt_min >= 0.0);
+    BOOST_TEST(o.vt_max <= 1.0);
+    BOOST_TEST(rep.uv_obj_inverted_triangles == 0u);
+    BOOST_TEST(rep.checker_squares >= 2);
+    check_material(dir, o);
+  }
+  {
+    const Mesh m = ip_test::load(ip_test::repo_mesh("optcuts_cat"));
+    Mesh copy = m;
+    auto uvc = copy.add_property_map<Mesh::Vertex_index, K::Point_2>("v:uv").first;
+    const auto res = IP::parameterize(copy, IP::Symmetric_Dirichlet_energy(), uvc);
+    BOOST_TEST_REQUIRE(res.ok(), res.message);
+    const std::filesystem::path dir = root / "disk";
+    std::filesystem::create_directories(dir);
+    const IP::IO::Export_report rep = IP::IO::write_parameterization(dir.string(), res);
+    BOOST_TEST_REQUIRE(rep.ok, rep.message);
+    const Viewer_obj o = import_like_a_viewer((dir / "uv.obj").string());
+    BOOST_TEST(o.vn == o.v);
+    BOOST_TEST(o.bad_faces == 0u);
+    BOOST_TEST(o.vt_min == 0.0);
+    BOOST_TEST(o.vt_max <= 1.0);
+    BOOST_TEST(o.vt_max >= 1.0 - 1e-15);
+    BOOST_TEST(rep.uv_transform.scale > 0);
+    BOOST_TEST(rep.uv_obj_inverted_triangles == res.inverted_triangles);
+    check_material(dir, o);
+  }
+  std::filesystem::remove_all(root);
+}
+
+// count_boundary_self_intersections(): 0 on a square's simple boundary,
+// positive once one boundary vertex is moved across the opposite side.
+BOOST_AUTO_TEST_CASE(boundary_self_intersections_are_counted) {
+  const Mesh g = grid_with_holes(4, {});
+  IP::Intrinsic_triangulation<> tr(g);
+  IP::UV_map uv(g.number_of_vertices());
+  for (auto v : g.vertices())
+    uv[v.idx()] = Eigen::Vector2d(g.point(v).x(), g.point(v).y());
+  BOOST_TEST(IP::count_boundary_self_intersections(tr, uv) == 0u);
+  // vertex (i = 2, j = 0) on the side y = 0 pulled to y = 1.5, past y = 1
+  uv[2 * 5 + 0] = Eigen::Vector2d(0.5, 1.5);
+  BOOST_TEST(IP::count_boundary_self_intersections(tr, uv) > 0u);
+  // a fold back along the boundary: (i = 1, j = 0) pushed beyond (i = 0, j = 0)
+  for (auto v : g.vertices())
+    uv[v.idx()] = Eigen::Vector2d(g.point(v).x(), g.point(v).y());
+  uv[1 * 5 + 0] = Eigen::Vector2d(-0.25, 0);
+  BOOST_TEST(IP::count_boundary_self_intersections(tr, uv) > 0u);
 }

@@ -25,6 +25,7 @@
 
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Seam_mesh.h>
 #include <CGAL/number_utils.h>
 
 #include <Eigen/Core>
@@ -337,6 +338,23 @@ Atlas_result<Point_3> parameterize_atlas(const CGAL::Surface_mesh<Point_3>& tm,
   atlas.seconds_pack = seconds_since(t);
   atlas.ok = atlas.message.empty();
   return atlas;
+}
+
+/// \ingroup PkgIntrinsicParameterizationRef
+/// The same for a `CGAL::Seam_mesh` over a `Surface_mesh`, CGAL's
+/// representation of seams (e.g. read from a selection file as in the
+/// examples of `Surface_mesh_parameterization`): its seam edges are the
+/// atlas's seams on the underlying mesh `sm.mesh()`, which the result's
+/// charts refer to.
+template <class Point_3, class SeamEdgeMap, class SeamVertexMap, class DistortionEnergy>
+Atlas_result<Point_3> parameterize_atlas(
+    const CGAL::Seam_mesh<CGAL::Surface_mesh<Point_3>, SeamEdgeMap, SeamVertexMap>& sm,
+    const DistortionEnergy& energy, const Atlas_options& options = Atlas_options()) {
+  const CGAL::Surface_mesh<Point_3>& tm = sm.mesh();
+  std::vector<bool> seams(tm.number_of_edges(), false);
+  for (auto e : tm.edges())
+    seams[std::size_t(e)] = sm.has_on_seam(e);
+  return parameterize_atlas(tm, energy, options, &seams);
 }
 
 /// The packed UV of chart vertex `v` of `chart`.

@@ -173,6 +173,10 @@ struct Parameterization_result {
   double uv_area = 0;
   std::size_t inverted_triangles = 0; ///< exact orientation on the intrinsic triangles
   std::size_t degenerate_uv_triangles = 0;
+  /// Pairs of boundary edges whose UV images intersect
+  /// (`count_boundary_self_intersections()`): a free boundary that overlaps
+  /// itself. With no inverted triangle, 0 means the map is injective.
+  std::size_t boundary_self_intersections = 0;
   Alternation_result alternation;      ///< per-outer-iteration records
   std::size_t position_iterations = 0; ///< summed over outer iterations
   /// Optimization only (positions, flips and their set-up; not the
@@ -369,6 +373,7 @@ void run_alternation(Intrinsic_triangulation<GeomTraits>& tr, const DistortionEn
   res.energy = ev.reported;
   res.inverted_triangles = oc.inverted;
   res.degenerate_uv_triangles = oc.degenerate;
+  res.boundary_self_intersections = count_boundary_self_intersections(tr, uv);
   if (DistortionEnergy::is_barrier && (oc.inverted > 0 || oc.degenerate > 0)) {
     res.code = Error_code::INVERTED_RESULT;
     res.message = std::to_string(oc.inverted) + " inverted and " + std::to_string(oc.degenerate) +

@@ -174,6 +174,13 @@ struct Validation_options {
   /// orientable 2-manifold triangle mesh (what `compute_cut_graph()` cuts
   /// into disks); the other checks are the same.
   bool require_disk = true;
+  /// When reading a file, also apply CGAL's polygon soup repairs
+  /// (`Polygon_mesh_processing::repair_polygon_soup()` and
+  /// `orient_polygon_soup()`: duplicate points merged, degenerate and
+  /// duplicate faces removed, faces reoriented, non-manifold vertices and
+  /// edges split), each reported in a notice; a non-orientable surface stays
+  /// refused. Vertex indices then refer to the repaired mesh. Off by default.
+  bool repair = false;
 };
 
 namespace internal {

@@ -23,7 +23,9 @@
 #include <CGAL/IO/OFF/File_scanner_OFF.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/intersections.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
@@ -649,6 +651,95 @@ Validation_result check_polygon_corner_positions(const std::vector<Point>& point
 
 namespace internal {
 
+// Validation_options::repair: CGAL's soup repairs, each reported in a
+// notice: PMP::repair_polygon_soup() (merges duplicate points, removes
+// degenerate and duplicate polygons and unused points) and
+// PMP::orient_polygon_soup() (reorients faces consistently and duplicates
+// the points of non-manifold vertices and edges). orient_polygon_soup()
+// would also cut a non-orientable surface open, so orientability is checked
+// first and a non-orientable surface stays refused: hand-written (CGAL has
+// no test that tells it from a non-manifold soup), faces joined across the
+// edges used by exactly two faces, with a parity per face.
+template <class Point>
+Validation_result repair_soup(std::vector<Point>& points, std::vector<Soup_polygon>& polygons,
+                              std::vector<std::string>& notices) {
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!std::isfinite(points[i].x()) || !std::isfinite(points[i].y()) ||
+        !std::isfinite(points[i].z()))
+      return make_failure(Validation_code::NON_FINITE_COORDINATE,
+                          "vertex " + std::to_string(i) + " has a non-finite coordinate");
+  const std::size_t np = points.size(), nf = polygons.size();
+  PMP::repair_polygon_soup(points, polygons);
+  if (points.size() != np || polygons.size() != nf)
+    notices.push_back("repair: Polygon_mesh_processing::repair_polygon_soup() merged duplicate "
+                      "points and removed degenerate, duplicate or unused elements: " +
+                      std::to_string(np) + " -> " + std::to_string(points.size()) + " vertices, " +
+                      std::to_string(nf) + " -> " + std::to_string(polygons.size()) +
+                      " faces; vertex indices in later "
+                      "messages refer to the repaired mesh");
+  // orientability: parity of each face relative to its neighbours
+  struct Use {
+    std::size_t a, b, face;
+    bool forward;
+  };
+  std::vector<Use> uses;
+  for (std::size_t f = 0; f < polygons.size(); ++f)
+    for (std::size_t k = 0; k < polygons[f].size(); ++k) {
+      const std::size_t i = polygons[f][k], j = polygons[f][(k + 1) % polygons[f].size()];
+      uses.push_back({(std::min)(i, j), (std::max)(i, j), f, i < j});
+    }
+  std::sort(uses.begin(), uses.end(), [](const Use& x, const Use& y) {
+    return std::tie(x.a, x.b, x.face) < std::tie(y.a, y.b, y.face);
+  });
+  std::vector<std::vector<std::pair<std::size_t, bool>>> next(polygons.size()); // (face, same dir)
+  for (std::size_t g = 0, e; g < uses.size(); g = e) {
+    e = g + 1;
+    while (e < uses.size() && uses[e].a == uses[g].a && uses[e].b == uses[g].b)
+      ++e;
+    if (e - g != 2) continue; // a boundary or non-manifold edge joins nothing
+    const bool same = uses[g].forward == uses[g + 1].forward;
+    next[uses[g].face].push_back({uses[g + 1].face, same});
+    next[uses[g + 1].face].push_back({uses[g].face, same});
+  }
+  std::vector<signed char> flip(polygons.size(), -1);
+  for (std::size_t s = 0; s < polygons.size(); ++s) {
+    if (flip[s] >= 0) continue;
+    flip[s] = 0;
+    std::vector<std::size_t> stack(1, s);
+    while (!stack.empty()) {
+      const std::size_t f = stack.back();
+      stack.pop_back();
+      for (const auto& [g, same] : next[f]) {
+        const signed char want = static_cast<signed char>(flip[f] ^ (same ? 1 : 0));
+        if (flip[g] < 0) {
+          flip[g] = want;
+          stack.push_back(g);
+        } else if (flip[g] != want) {
+          return make_failure(Validation_code::INCONSISTENT_ORIENTATION,
+                              "the surface is not orientable (no orientation of its faces "
+                              "agrees across every edge; a contradiction closes at face " +
+                                  std::to_string(g) + "), which --repair does not change");
+        }
+      }
+    }
+  }
+  const std::vector<Soup_polygon> before = polygons;
+  const std::size_t np2 = points.size();
+  PMP::orient_polygon_soup(points, polygons);
+  std::size_t changed = 0;
+  for (std::size_t f = 0; f < polygons.size(); ++f)
+    changed += polygons[f] != before[f] ? 1 : 0;
+  if (changed > 0 || points.size() != np2)
+    notices.push_back("repair: Polygon_mesh_processing::orient_polygon_soup() reoriented or "
+                      "re-indexed " +
+                      std::to_string(changed) + " face(s) and duplicated " +
+                      std::to_string(points.size() - np2) +
+                      " point(s) of non-manifold vertices or edges");
+  if (notices.empty()) notices.push_back("repair: nothing to repair");
+  return Validation_result();
+}
+
 // What read_disk_mesh() does once the file is read as a soup: the soup
 // checks, the repairs (or their refusal in strict mode), the mesh, its
 // validation. `source` names the soup at the start of some messages (e.g.
@@ -670,6 +761,17 @@ soup_to_disk_mesh(const std::vector<SoupPoint>& soup_points, std::vector<Soup_po
 
   Validation_result r = internal::check_face_indices(polygons, soup_points.size());
   if (!r.ok()) return r;
+  if (options.repair) {
+    std::vector<SoupPoint> points = soup_points;
+    std::vector<std::string> repairs;
+    r = internal::repair_soup(points, polygons, repairs);
+    if (!r.ok()) return r;
+    Validation_options rest = options;
+    rest.repair = false;
+    r = soup_to_disk_mesh(points, polygons, mesh, rest, source, soup_vertex);
+    r.notices.insert(r.notices.begin(), repairs.begin(), repairs.end());
+    return r;
+  }
   r = internal::check_polygon_soup(soup_points, polygons);
   if (!r.ok()) return r;
 

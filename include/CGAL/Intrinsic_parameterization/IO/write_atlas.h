@@ -102,11 +102,13 @@ namespace IO {
 /// density, with the images of the input edges; and, when a chart's
 /// triangulation changed, intrinsic.obj + intrinsic_lengths.txt, the charts'
 /// intrinsic triangulations (chart vertices, packed UVs, intrinsic faces and
-/// lengths). The checker has `checker_squares` squares across the texture.
-/// The report lists the files and the first failure.
+/// lengths). The faces of chart c form the group `chart_<c>` of uv.obj.
+/// The checker has `checker_squares` squares across the texture (0:
+/// `automatic_checker_squares()` of the layout). The report lists the files
+/// and the first failure, and counts uv.obj's inverted triangles as written.
 template <class Point_3>
 Export_report write_atlas(const std::string& dir, const Atlas_result<Point_3>& atlas,
-                          bool write_texture = checker_png_supported(), int checker_squares = 32,
+                          bool write_texture = checker_png_supported(), int checker_squares = 0,
                           int svg_size_px = 2048) {
   Export_report rep;
   auto fail = [&](const std::string& message) {
@@ -115,12 +117,38 @@ Export_report write_atlas(const std::string& dir, const Atlas_result<Point_3>& a
     return rep;
   };
   const Atlas_textured_mesh t = atlas_textured_mesh(atlas);
+  // the layout's extent and the fraction of its square the charts cover
+  double lo[2] = {0, 0}, hi[2] = {0, 0}, covered = 0;
+  bool any = false;
+  for (const Atlas_chart<Point_3>& ac : atlas.charts) {
+    if (!ac.packed) continue;
+    covered += std::abs(ac.result.uv_area) * ac.scale * ac.scale;
+    for (std::size_t v = 0; v < ac.result.uv.size(); ++v) {
+      const Eigen::Vector2d w = packed_uv(ac, v);
+      for (int c = 0; c < 2; ++c) {
+        lo[c] = any ? (std::min)(lo[c], w[c]) : w[c];
+        hi[c] = any ? (std::max)(hi[c], w[c]) : w[c];
+      }
+      any = true;
+    }
+  }
+  const double extent = (std::max)(hi[0] - lo[0], hi[1] - lo[1]);
+  rep.checker_squares =
+      checker_squares > 0 ? checker_squares
+                          : automatic_checker_squares(t.mesh.number_of_faces(),
+                                                      extent > 0 ? covered / (extent * extent) : 0,
+                                                      extent > 0 ? extent : 1);
+  rep.uv_transform.scale = atlas.uv_scale;
   Textured_obj_options o;
   o.write_texture = write_texture;
-  o.checker_squares = checker_squares;
+  o.checker_squares = rep.checker_squares;
   o.write_normals = true; // shared across the seams: smooth shading
+  o.face_groups = t.chart_of_face;
+  Textured_obj_summary written;
   std::string error;
-  if (!write_textured_obj(dir, t.mesh, t.uv, error, o)) return fail(error);
+  if (!write_textured_obj(dir, t.mesh, t.uv, error, o, written)) return fail(error);
+  rep.uv_obj_inverted_triangles = written.inverted_uv_faces;
+  rep.uv_obj_degenerate_triangles = written.degenerate_uv_faces;
   rep.files.push_back("uv.obj");
   rep.files.push_back("uv.mtl");
   if (write_texture) rep.files.push_back(o.texture_filename);
@@ -200,6 +228,9 @@ void write_chart_result(internal::Json_writer& j, const Result& r) {
   j.member("energy", r.energy);
   j.member("raw_energy", r.raw_energy);
   j.member("inverted_triangles", r.inverted_triangles);
+  j.member("degenerate_uv_triangles", r.degenerate_uv_triangles);
+  j.member("boundary_self_intersections", r.boundary_self_intersections);
+  j.member("uv_obj_energy", r.textured_mesh_energy.reported);
   j.member("flips", r.alternation.total_flips);
   j.member("outer_iterations", r.alternation.iterations.size());
   j.member("position_iterations", r.position_iterations);
@@ -254,8 +285,19 @@ std::string atlas_stats_json(const Atlas& atlas, const char* energy, bool divide
       inverted += c.result.inverted_triangles;
     }
   j.member("energy", divided ? std::numeric_limits<double>::quiet_NaN() : energy_sum);
+  std::size_t boundary_intersections = 0;
+  for (const auto& c : atlas.charts)
+    if (c.packed) boundary_intersections += c.result.boundary_self_intersections;
   j.member("inverted_triangles", inverted);
+  j.member("boundary_self_intersections", boundary_intersections);
+  // per chart c: vt = offset_c + scale_c * uv (its "offset" and "scale");
+  // uv_obj_scale is the common factor of the fit into [0,1]^2
   j.member("uv_obj_scale", atlas.uv_scale);
+  if (exported) {
+    j.member("uv_obj_inverted_triangles", exported->uv_obj_inverted_triangles);
+    j.member("uv_obj_degenerate_triangles", exported->uv_obj_degenerate_triangles);
+    j.member("checker_squares", exported->checker_squares);
+  }
   j.key("charts_detail").begin_array();
   for (std::size_t c = 0; c < atlas.charts.size(); ++c) {
     const auto& ac = atlas.charts[c];
@@ -267,6 +309,10 @@ std::string atlas_stats_json(const Atlas& atlas, const char* energy, bool divide
     j.member("surface_area", ac.surface_area);
     j.member("packed", ac.packed);
     j.member("scale", ac.scale);
+    j.key("offset").begin_array();
+    j.value(ac.offset.x());
+    j.value(ac.offset.y());
+    j.end_array();
     internal::write_chart_result(j, ac.result);
     j.end_object();
   }
@@ -286,6 +332,11 @@ std::string atlas_stats_json(const Atlas& atlas, const char* energy, bool divide
       j.value("chart " + std::to_string(c) + ": " +
               std::to_string(atlas.charts[c].result.inverted_triangles) +
               " inverted UV triangle(s)");
+  for (std::size_t c = 0; c < atlas.charts.size(); ++c)
+    if (atlas.charts[c].packed && atlas.charts[c].result.boundary_self_intersections > 0)
+      j.value("chart " + std::to_string(c) + ": the UV boundary overlaps itself (" +
+              std::to_string(atlas.charts[c].result.boundary_self_intersections) +
+              " intersecting pair(s) of boundary edges)");
   j.end_array();
   j.key("seconds").begin_object();
   j.member("load", info.seconds_load);

@@ -15,11 +15,15 @@
 // intrinsic edges drawn once. The colour range is clamped to robust
 // percentiles (2nd to 98th by default) so a few extreme faces do not wash
 // out the picture; the legend gives both the clamped and the full range.
+// Inverted and degenerate UV triangles (exact orientation) are drawn on top
+// in a colour of their own and counted in the legend.
 
 #ifndef CGAL_INTRINSIC_PARAMETERIZATION_IO_WRITE_LAYOUT_SVG_H
 #define CGAL_INTRINSIC_PARAMETERIZATION_IO_WRITE_LAYOUT_SVG_H
 
 #include <CGAL/Intrinsic_parameterization/IO/file_utils.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
 #include <array>
@@ -59,6 +63,8 @@ struct Svg_layout_options {
   double lower_percentile = 2.0, upper_percentile = 98.0;
   /// Number of colour bins (one SVG `path` element each), in [1, 1024].
   int color_bins = 64;
+  /// Fill of the inverted and degenerate UV triangles (drawn on top).
+  std::string inverted_color = "#ff00ff";
 };
 
 namespace internal {
@@ -289,7 +295,19 @@ write_layout_svg(const std::string& path, const std::vector<std::array<double, 2
       s_hi = finite[r_hi];
     }
   }
+  // inverted / degenerate faces: bin nb + 1, drawn last
+  std::vector<char> inverted(faces.size(), 0);
+  std::size_t inverted_count = 0;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    typedef CGAL::Epick::Point_2 P;
+    const auto &a = uvs[faces[f][0]], &b = uvs[faces[f][1]], &c = uvs[faces[f][2]];
+    if (CGAL::orientation(P(a[0], a[1]), P(b[0], b[1]), P(c[0], c[1])) != CGAL::POSITIVE) {
+      inverted[f] = 1;
+      ++inverted_count;
+    }
+  }
   auto bin_of = [&](std::size_t f) -> int {
+    if (inverted[f]) return nb + 1;
     if (!shaded) return 0;
     const double s = face_scalar[f];
     if (!std::isfinite(s)) return nb;
@@ -299,7 +317,7 @@ write_layout_svg(const std::string& path, const std::vector<std::array<double, 2
     return std::min(nb - 1, int(t * nb));
   };
   // counting sort of the faces by bin
-  std::vector<std::size_t> bin_start(std::size_t(nb) + 2, 0);
+  std::vector<std::size_t> bin_start(std::size_t(nb) + 3, 0);
   for (std::size_t f = 0; f < faces.size(); ++f)
     ++bin_start[std::size_t(bin_of(f)) + 1];
   for (std::size_t b = 1; b < bin_start.size(); ++b)
@@ -311,6 +329,7 @@ write_layout_svg(const std::string& path, const std::vector<std::array<double, 2
       order[next[std::size_t(bin_of(f))]++] = f;
   }
   auto bin_color = [&](int b) -> std::string {
+    if (b == nb + 1) return internal::xml_escape(options.inverted_color);
     if (!shaded) return "#e6e6e6";
     if (b == nb) return "#9a9a9a";
     return internal::svg_hex_color(internal::svg_colormap((b + 0.5) / nb));
@@ -331,7 +350,7 @@ write_layout_svg(const std::string& path, const std::vector<std::array<double, 2
              "\" fill=\"#ffffff\"/>\n";
   const std::string seam = num(0.5);
   out << "<g id=\"faces\" stroke-linejoin=\"round\" stroke-width=\"" + seam + "\">\n";
-  for (int b = 0; b <= nb; ++b) {
+  for (int b = 0; b <= nb + 1; ++b) {
     const std::size_t begin = bin_start[std::size_t(b)], end = bin_start[std::size_t(b) + 1];
     if (begin == end) continue;
     const std::string color = bin_color(b);
@@ -458,6 +477,14 @@ write_layout_svg(const std::string& path, const std::vector<std::array<double, 2
                "\" height=\"" + num(font) + "\" fill=\"" + bin_color(nb) + "\"/>\n";
     text(lx + 1.4 * font, y,
          "non-finite: " + std::to_string(non_finite) + (non_finite == 1 ? " face" : " faces"));
+    y += 1.3 * font;
+  }
+  if (inverted_count > 0) {
+    out << "<rect x=\"" + num(lx) + "\" y=\"" + num(y - 0.8 * font) + "\" width=\"" + num(font) +
+               "\" height=\"" + num(font) + "\" fill=\"" + bin_color(nb + 1) + "\"/>\n";
+    text(lx + 1.4 * font, y,
+         "inverted/degenerate: " + std::to_string(inverted_count) +
+             (inverted_count == 1 ? " face" : " faces"));
     y += 1.3 * font;
   }
   y += 0.7 * font;

@@ -56,6 +56,14 @@ struct Export_report {
   Energy_value uv_obj_energy;
   /// The common subdivision's statistics, when uv.obj is one (else zeros).
   Common_subdivision_statistics subdivision;
+  /// The similarity from the result's UVs to the `vt` of uv.obj (and the UVs
+  /// of intrinsic.obj): `uv_obj_energy` is in the result's scale, so
+  /// uv_energy.py reproduces it on uv.obj's `vt` mapped back by its inverse.
+  UV_transform uv_transform;
+  /// Inverted / degenerate triangles of uv.obj, by exact orientation of its
+  /// `vt` as written (after `uv_transform`).
+  std::size_t uv_obj_inverted_triangles = 0, uv_obj_degenerate_triangles = 0;
+  int checker_squares = 0; ///< squares per side of checker.png
   double seconds = 0;
 };
 
@@ -66,6 +74,14 @@ struct Export_options {
   int svg_size_px = 2048;
   /// uv.obj has per-vertex normals (`vn`, angle-weighted), for smooth shading.
   bool write_normals = true;
+  /// `true` (default): uv.obj and intrinsic.obj hold the layout fitted into
+  /// [0,1]² by one similarity (`UV_transform::fit_unit_square()` of the UV
+  /// bounding box), what texturing tools expect; `false`: the optimizer's
+  /// own scale, whose energies uv_energy.py measures directly.
+  bool fit_unit_square = true;
+  /// Checker squares per side of checker.png; 0 (default):
+  /// `automatic_checker_squares()` of the layout.
+  int checker_squares = 0;
 };
 
 namespace internal {
@@ -137,6 +153,8 @@ bool write_intrinsic_files(const std::string& dir, const Intrinsic_triangulation
 /// `Parameterization_options::common_subdivision`, the default) into the
 /// existing directory `dir`: uv.obj/uv.mtl (+ checker.png), intrinsic.obj +
 /// intrinsic_lengths.txt when the triangulation changed, and layout.svg.
+/// By default the UVs of the files are fitted into [0,1]² (see
+/// `Export_options::fit_unit_square`; the report gives the transform).
 /// Vertex i of the files is input vertex i. On failure the report names the
 /// file and the problem; files written before the failure stay.
 template <class GT>
@@ -164,16 +182,38 @@ Export_report write_parameterization(const std::string& dir,
     rep.warnings.push_back(std::to_string(result.inverted_triangles) + " inverted and " +
                            std::to_string(result.degenerate_uv_triangles) +
                            " degenerate UV triangle(s) in the result");
+  if (result.boundary_self_intersections > 0)
+    rep.warnings.push_back("the UV boundary overlaps itself (" +
+                           std::to_string(result.boundary_self_intersections) +
+                           " intersecting pair(s) of boundary edges)");
 
   // ---- uv.obj: the common subdivision with its exact per-vertex UVs, or
   // the input mesh with the result's UVs
+  std::array<double, 2> lo = {{0, 0}}, hi = {{0, 0}};
+  for (std::size_t v = 0; v < n; ++v)
+    for (int c = 0; c < 2; ++c) {
+      lo[c] = v ? (std::min)(lo[c], result.uv[v][c]) : result.uv[v][c];
+      hi[c] = v ? (std::max)(hi[c], result.uv[v][c]) : result.uv[v][c];
+    }
+  if (options.fit_unit_square) rep.uv_transform = UV_transform::fit_unit_square(lo, hi);
+  const double tiles = rep.uv_transform.scale * (std::max)(hi[0] - lo[0], hi[1] - lo[1]);
+  const double extent = (std::max)(hi[0] - lo[0], hi[1] - lo[1]);
+  rep.checker_squares =
+      options.checker_squares > 0
+          ? options.checker_squares
+          : automatic_checker_squares(input.number_of_faces(),
+                                      extent > 0 ? std::abs(result.uv_area) / (extent * extent) : 0,
+                                      tiles);
   Textured_obj_options obj_options;
   obj_options.write_texture = options.write_texture;
   obj_options.write_normals = options.write_normals;
+  obj_options.uv_transform = rep.uv_transform;
+  obj_options.checker_squares = rep.checker_squares;
+  Textured_obj_summary written;
   std::string error;
   if (result.subdivision) {
     if (!write_textured_obj(dir, result.subdivision->mesh(), result.subdivision->uv_map(), error,
-                            obj_options))
+                            obj_options, written))
       return finish(false, error);
     rep.uv_obj_is_common_subdivision = true;
     rep.subdivision = result.subdivision->statistics();
@@ -184,9 +224,16 @@ Export_report write_parameterization(const std::string& dir,
     typedef typename Intrinsic_triangulation<GT>::vertex_descriptor Vertex_index;
     internal::UV_vector_map<Vertex_index> uv_map;
     uv_map.by_index = &result.uv;
-    if (!write_textured_obj(dir, input.mesh(), uv_map, error, obj_options))
+    if (!write_textured_obj(dir, input.mesh(), uv_map, error, obj_options, written))
       return finish(false, error);
   }
+  rep.uv_obj_inverted_triangles = written.inverted_uv_faces;
+  rep.uv_obj_degenerate_triangles = written.degenerate_uv_faces;
+  if (written.inverted_uv_faces + written.degenerate_uv_faces >
+      result.inverted_triangles + result.degenerate_uv_triangles)
+    rep.warnings.push_back("uv.obj has " + std::to_string(written.inverted_uv_faces) +
+                           " inverted and " + std::to_string(written.degenerate_uv_faces) +
+                           " degenerate UV triangle(s) as written");
   rep.files.push_back("uv.obj");
   rep.files.push_back("uv.mtl");
   if (options.write_texture) rep.files.push_back(obj_options.texture_filename);
@@ -195,7 +242,7 @@ Export_report write_parameterization(const std::string& dir,
   const auto& m = tr.mesh();
   std::vector<std::array<double, 2>> uvs(n);
   for (std::size_t v = 0; v < n; ++v)
-    uvs[v] = {{result.uv[v].x(), result.uv[v].y()}};
+    uvs[v] = rep.uv_transform(result.uv[v].x(), result.uv[v].y());
   std::vector<std::array<std::size_t, 3>> faces;
   faces.reserve(m.number_of_faces());
   for (auto f : m.faces()) {
@@ -217,7 +264,8 @@ Export_report write_parameterization(const std::string& dir,
       for (const auto& pl : result.subdivision->input_edge_polylines_uv()) {
         polylines.emplace_back();
         for (const auto& p : pl)
-          polylines.back().push_back({{CGAL::to_double(p.x()), CGAL::to_double(p.y())}});
+          polylines.back().push_back(
+              rep.uv_transform(CGAL::to_double(p.x()), CGAL::to_double(p.y())));
       }
     svg.draw_input_edges = !polylines.empty();
     if (!write_layout_svg(internal::join_path(dir, "layout.svg"), uvs, faces, result.face_density,

@@ -188,6 +188,16 @@ inline void write_export(Json_writer& j, const Export_report& exported) {
            exported.uv_obj_is_common_subdivision ? "common subdivision" : "input");
   j.member("uv_obj_energy", exported.uv_obj_energy.reported);
   j.member("uv_obj_raw_energy", exported.uv_obj_energy.raw);
+  // vt = uv_obj_scale * (uv - uv_obj_origin): the energies above are those
+  // of the UVs before this similarity (the optimizer's scale)
+  j.member("uv_obj_scale", exported.uv_transform.scale);
+  j.key("uv_obj_origin").begin_array();
+  j.value(exported.uv_transform.origin[0]);
+  j.value(exported.uv_transform.origin[1]);
+  j.end_array();
+  j.member("uv_obj_inverted_triangles", exported.uv_obj_inverted_triangles);
+  j.member("uv_obj_degenerate_triangles", exported.uv_obj_degenerate_triangles);
+  j.member("checker_squares", exported.checker_squares);
   j.member("subdivision_vertices", exported.subdivision.vertices);
   j.member("subdivision_vertex_ratio", exported.subdivision.vertex_ratio);
   j.member("subdivision_seconds", exported.subdivision.seconds);
@@ -251,6 +261,7 @@ std::string stats_json(const Parameterization_result<GT>& res, const Run_informa
   j.member("uv_area", res.uv_area);
   j.member("inverted_triangles", res.inverted_triangles);
   j.member("degenerate_uv_triangles", res.degenerate_uv_triangles);
+  j.member("boundary_self_intersections", res.boundary_self_intersections);
 
   j.key("iterations").begin_object();
   j.member("positions", res.position_iterations);

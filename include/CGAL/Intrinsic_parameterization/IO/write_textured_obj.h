@@ -5,17 +5,18 @@
 // MeshLab and Blender display with a checker: DIR/uv.obj + DIR/uv.mtl +
 // DIR/checker.png (see checker_texture.h).
 //
-// Why the UVs are written raw: the distortion energies (harmonic, ARAP,
-// symmetric Dirichlet) depend on the UV scale, and the exported file is what
-// the independent evaluator (shared/tools/uv_energy.py) measures. So by
-// default `vt` are the UVs themselves, written so that they read back
-// bit-exactly, and the texture is a seamless tile that repeats once per UV
-// unit: GL_REPEAT is the default wrap mode of both viewers. The MTL uses no `map_Kd -s ...`
-// option to rescale instead, because MeshLab reads everything after `map_Kd `
-// as the file name. For meshes far from unit size, the option
-// `uv_scale_for_texture` maps the UVs into [0,1]² by a similarity (one
-// scale, one translation: angles and relative areas are kept, the energies
-// of the file then change with the scale); the OBJ header records it.
+// The UVs: the distortion energies (harmonic, ARAP, symmetric Dirichlet)
+// depend on the UV scale, and the exported file is what the independent
+// evaluator (shared/tools/uv_energy.py) measures. So `vt` are the UVs
+// through one explicit similarity, `UV_transform` (one scale, one
+// translation: angles and relative areas are kept), recorded in the OBJ
+// header; the identity writes the UVs themselves so that they read back
+// bit-exactly. The exporters of this package fit the layout into [0,1]²
+// (what texturing tools expect) and report the factor. The texture is a
+// seamless tile that repeats once per UV unit (GL_REPEAT is the default
+// wrap mode of both viewers); the MTL uses no `map_Kd -s ...` option to
+// rescale instead, because MeshLab reads everything after `map_Kd ` as the
+// file name.
 // The MTL has Ka 0 0 0 (Blender's OBJ importer has read Ka as metalness),
 // Kd 1 1 1, Ks 0 0 0 and illum 1: a matte, unlit-looking checker.
 
@@ -25,6 +26,7 @@
 #include <CGAL/Intrinsic_parameterization/IO/checker_texture.h>
 #include <CGAL/Intrinsic_parameterization/IO/file_utils.h>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/number_utils.h>
@@ -43,6 +45,52 @@ namespace CGAL {
 namespace Intrinsic_parameterization {
 namespace IO {
 
+/// A similarity of the UV plane applied on export: `vt = scale · (uv − origin)`.
+struct UV_transform {
+  double scale = 1;
+  std::array<double, 2> origin = {{0, 0}};
+
+  bool is_identity() const { return scale == 1 && origin[0] == 0 && origin[1] == 0; }
+  std::array<double, 2> operator()(double u, double v) const {
+    return {{scale * (u - origin[0]), scale * (v - origin[1])}};
+  }
+  /// The transform taking the box [lo, hi] into [0,1]²: its lower corner to
+  /// 0 and its longest side to length 1 (aspect kept). Rounding is monotone,
+  /// so every point of the box lands in [0,1]². The identity for an empty,
+  /// flat or non-finite box.
+  static UV_transform fit_unit_square(const std::array<double, 2>& lo,
+                                      const std::array<double, 2>& hi) {
+    UV_transform t;
+    const double extent = (std::max)(hi[0] - lo[0], hi[1] - lo[1]);
+    if (!(extent > 0) || !std::isfinite(extent) || !std::isfinite(lo[0]) || !std::isfinite(lo[1]))
+      return t;
+    t.scale = 1.0 / extent;
+    while (t.scale * extent > 1.0)
+      t.scale = std::nextafter(t.scale, 0.0);
+    t.origin = lo;
+    return t;
+  }
+};
+
+/// The checker squares per texture tile that suit a layout of `faces`
+/// triangles covering the fraction `coverage` of its square, which spans
+/// `tiles` texture tiles across (1 when fitted into [0,1]²): a square about
+/// four mean triangle edges wide, so that both the distortion and the
+/// triangles stay visible. Even (the tile repeats seamlessly), at least 2,
+/// and at least 16 texels wide at `texture_size_px`; a layout of many tiles
+/// (raw UVs of a large model) gets 2.
+inline int automatic_checker_squares(std::size_t faces, double coverage, double tiles,
+                                     int texture_size_px = 1024) {
+  if (faces == 0 || !(coverage > 0) || !(tiles > 0) || !std::isfinite(tiles)) return 16;
+  // equilateral triangles of area coverage / faces have edges 1.52 sqrt(area)
+  const double edge = 1.52 * std::sqrt((std::min)(coverage, 1.0) / double(faces));
+  const double across_layout = 1.0 / (4.0 * edge);
+  const int max_squares = (std::max)(2, texture_size_px / 16);
+  const double per_tile = across_layout / tiles;
+  int k = 2 * int(std::lround(per_tile / 2));
+  return (std::min)(max_squares - max_squares % 2, (std::max)(2, k));
+}
+
 /// Options of `write_textured_obj()`.
 struct Textured_obj_options {
   /// The files are `<basename>.obj` and `<basename>.mtl`.
@@ -59,8 +107,10 @@ struct Textured_obj_options {
   /// Checker squares per texture tile side (even, so that the checker
   /// alternates across tile seams); with raw UVs, squares per UV unit.
   int checker_squares = 16;
-  /// `false` (default): `vt` are the raw UVs. `true`: `vt` = s·(uv − min)
-  /// with one scale s = 1 / (largest side of the UV bounding box), so the
+  /// `vt = uv_transform(uv)`; the identity (default) writes the UVs themselves.
+  UV_transform uv_transform;
+  /// `true`: ignore `uv_transform` and use
+  /// `UV_transform::fit_unit_square()` of this mesh's UV bounding box, so the
   /// UVs fill [0,1]² and the tile appears once, isotropically.
   bool uv_scale_for_texture = false;
   /// Write one `vn` per vertex (faces `f a/a/a`), for smooth shading: the
@@ -68,6 +118,11 @@ struct Textured_obj_options {
   /// and around every vertex at the same position (so that a seam, whose
   /// vertices have one copy per side, shades smoothly).
   bool write_normals = false;
+  /// When not empty: a group index per face (by face index), written as
+  /// `g <group_prefix><index>` lines before each run of faces of one group
+  /// (e.g. the charts of an atlas; viewers import the mesh as one object).
+  std::vector<std::size_t> face_groups;
+  std::string group_prefix = "chart_";
 };
 
 namespace internal {
@@ -129,6 +184,15 @@ angle_weighted_normals(const std::vector<std::array<double, 3>>& xyz,
 
 } // namespace internal
 
+/// What `write_textured_obj()` wrote, counted on the `vt` as written (they
+/// read back bit-exactly), by exact orientation.
+struct Textured_obj_summary {
+  std::size_t vertices = 0, faces = 0;
+  std::size_t inverted_uv_faces = 0;   ///< triangles with negative UV orientation
+  std::size_t degenerate_uv_faces = 0; ///< triangles with collinear UVs
+  std::array<double, 2> vt_min = {{0, 0}}, vt_max = {{0, 0}}; ///< bounding box of the `vt`
+};
+
 /// Writes `mesh` with the per-vertex UVs `uv` as a textured OBJ in the
 /// existing directory `dir`: `<basename>.obj` (`mtllib`, `v x y z`, one
 /// `vt u v` per vertex in the same order, `usemtl`, `f a/a b/b c/c`, 1-based,
@@ -149,7 +213,9 @@ angle_weighted_normals(const std::vector<std::array<double, 3>>& xyz,
 ///         the OBJ and MTL have been written and the message says so).
 template <class Point_3, class UVMap>
 bool write_textured_obj(const std::string& dir, const CGAL::Surface_mesh<Point_3>& mesh, UVMap uv,
-                        std::string& error, const Textured_obj_options& options) {
+                        std::string& error, const Textured_obj_options& options,
+                        Textured_obj_summary& summary) {
+  summary = Textured_obj_summary();
   typedef CGAL::Surface_mesh<Point_3> Mesh;
   typedef typename Mesh::Vertex_index Vertex_index;
   error.clear();
@@ -195,19 +261,39 @@ bool write_textured_obj(const std::string& dir, const CGAL::Surface_mesh<Point_3
     tex.push_back(w);
   }
 
-  // Optional similarity into [0,1]^2.
-  double scale = 1, tu = 0, tv = 0;
+  UV_transform transform = options.uv_transform;
   if (options.uv_scale_for_texture && !tex.empty()) {
-    double lo[2] = {tex[0][0], tex[0][1]}, hi[2] = {tex[0][0], tex[0][1]};
+    std::array<double, 2> lo = tex[0], hi = tex[0];
     for (const auto& w : tex)
       for (int c = 0; c < 2; ++c) {
         lo[c] = (std::min)(lo[c], w[c]);
         hi[c] = (std::max)(hi[c], w[c]);
       }
-    const double extent = (std::max)(hi[0] - lo[0], hi[1] - lo[1]);
-    scale = extent > 0 ? 1.0 / extent : 1.0;
-    tu = lo[0];
-    tv = lo[1];
+    transform = UV_transform::fit_unit_square(lo, hi);
+  }
+
+  std::vector<std::array<double, 2>> written(tex.size());
+  for (std::size_t k = 0; k < tex.size(); ++k) {
+    written[k] = transform(tex[k][0], tex[k][1]);
+    for (int c = 0; c < 2; ++c) {
+      summary.vt_min[c] = k ? (std::min)(summary.vt_min[c], written[k][c]) : written[k][c];
+      summary.vt_max[c] = k ? (std::max)(summary.vt_max[c], written[k][c]) : written[k][c];
+    }
+  }
+  summary.vertices = nv;
+  summary.faces = mesh.number_of_faces();
+  for (auto f : mesh.faces()) {
+    std::array<std::size_t, 3> t = {{0, 0, 0}};
+    int k = 0;
+    for (Vertex_index v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      if (k < 3) t[std::size_t(k++)] = index[std::size_t(v)];
+    if (k != 3 || mesh.degree(f) != 3) continue;
+    typedef CGAL::Epick::Point_2 P2;
+    const auto o = CGAL::orientation(P2(written[t[0]][0], written[t[0]][1]),
+                                     P2(written[t[1]][0], written[t[1]][1]),
+                                     P2(written[t[2]][0], written[t[2]][1]));
+    if (o == CGAL::NEGATIVE) ++summary.inverted_uv_faces;
+    if (o == CGAL::COLLINEAR) ++summary.degenerate_uv_faces;
   }
 
   const std::string obj_name = options.basename + ".obj";
@@ -217,21 +303,19 @@ bool write_textured_obj(const std::string& dir, const CGAL::Surface_mesh<Point_3
   if (!obj.is_open()) return fail(obj.open_error());
   obj << "# Intrinsic_parameterization: mesh with per-vertex UVs\n";
   obj << "# vertices " << nv << " faces " << mesh.number_of_faces() << "\n";
-  if (options.uv_scale_for_texture)
-    obj << "# vt = s * (uv - (tu, tv)) with s = " << scale << ", tu = " << tu << ", tv = " << tv
-        << " (uv_scale_for_texture): energies of this file are those of the scaled UVs\n";
+  if (!transform.is_identity())
+    obj << "# vt = s * (uv - (u0, v0)) with s = " << transform.scale
+        << ", u0 = " << transform.origin[0] << ", v0 = " << transform.origin[1]
+        << (options.uv_scale_for_texture ? " (uv_scale_for_texture)" : "")
+        << ": energies of this file are those of the scaled UVs\n";
   else
     obj << "# vt are the raw UVs; the texture tile (" << options.checker_squares
         << " squares) repeats once per UV unit\n";
   obj << "mtllib " << mtl_name << "\n";
   for (const auto& q : xyz)
     obj << "v " << q[0] << ' ' << q[1] << ' ' << q[2] << '\n';
-  for (const auto& w : tex) {
-    if (options.uv_scale_for_texture)
-      obj << "vt " << scale * (w[0] - tu) << ' ' << scale * (w[1] - tv) << '\n';
-    else
-      obj << "vt " << w[0] << ' ' << w[1] << '\n';
-  }
+  for (const auto& t : written)
+    obj << "vt " << t[0] << ' ' << t[1] << '\n';
   if (options.write_normals) {
     std::vector<std::array<std::size_t, 3>> triangles;
     for (auto f : mesh.faces()) {
@@ -245,7 +329,13 @@ bool write_textured_obj(const std::string& dir, const CGAL::Surface_mesh<Point_3
       obj << "vn " << n[0] << ' ' << n[1] << ' ' << n[2] << '\n';
   }
   obj << "usemtl " << options.material_name << "\n";
+  std::size_t group = static_cast<std::size_t>(-1);
   for (auto f : mesh.faces()) {
+    if (!options.face_groups.empty() && std::size_t(f) < options.face_groups.size() &&
+        options.face_groups[std::size_t(f)] != group) {
+      group = options.face_groups[std::size_t(f)];
+      obj << "g " << options.group_prefix << group << '\n';
+    }
     obj << 'f';
     for (Vertex_index v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
       const std::size_t k = index[std::size_t(v)] + 1;
@@ -277,6 +367,14 @@ bool write_textured_obj(const std::string& dir, const CGAL::Surface_mesh<Point_3
                   "' written, but not the texture: " + message);
   }
   return true;
+}
+
+/// Same as above without the summary.
+template <class Point_3, class UVMap>
+bool write_textured_obj(const std::string& dir, const CGAL::Surface_mesh<Point_3>& mesh, UVMap uv,
+                        std::string& error, const Textured_obj_options& options) {
+  Textured_obj_summary summary;
+  return write_textured_obj(dir, mesh, uv, error, options, summary);
 }
 
 /// Same as above with default options except the file base name and whether

@@ -17,6 +17,7 @@
 #include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_options.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/box_intersection_d.h>
 #include <CGAL/assertions.h>
 
 #include <Eigen/Core>
@@ -154,6 +155,52 @@ Orientation_count count_inverted_triangles(const Intrinsic_triangulation<GT>& tr
     if (c.first_bad_face == static_cast<std::size_t>(-1)) c.first_bad_face = f.idx();
   }
   return c;
+}
+
+/// \ingroup PkgIntrinsicParameterizationOptimizers
+/// Counts the pairs of boundary edges of the disk `tr` whose UV segments
+/// intersect (exactly) although they are not consecutive along the
+/// boundary loop, plus the consecutive pairs that fold back onto each
+/// other: 0 exactly when the boundary's image is a simple closed curve. A
+/// map without inverted or degenerate triangles whose boundary count is 0 is
+/// injective (a locally injective map of a disk is injective when its
+/// boundary image is simple), so this detects a free boundary that overlaps
+/// itself. Uses CGAL's `box_self_intersection_d` on the segments' boxes.
+template <class GT>
+std::size_t count_boundary_self_intersections(const Intrinsic_triangulation<GT>& tr,
+                                              const UV_map& uv) {
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+  typedef K::Point_2 P;
+  typedef K::Segment_2 S;
+  typedef CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t> Box;
+  const std::vector<std::size_t> loop = boundary_loop(tr);
+  const std::size_t n = loop.size();
+  if (n < 3 || uv.size() != tr.number_of_vertices()) return 0;
+  std::vector<S> seg(n);
+  std::vector<Box> boxes;
+  boxes.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d &a = uv[loop[i]], &b = uv[loop[(i + 1) % n]];
+    seg[i] = S(P(a.x(), a.y()), P(b.x(), b.y()));
+    boxes.emplace_back(seg[i].bbox(), i);
+  }
+  std::size_t count = 0;
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& x, const Box& y) {
+    std::size_t i = x.info(), j = y.info();
+    if (i > j) std::swap(i, j);
+    if (j == i + 1 || (i == 0 && j == n - 1)) {
+      // consecutive: they share a vertex; overlap iff collinear and folding back
+      const std::size_t first = (i == 0 && j == n - 1) ? j : i, second = first == i ? j : i;
+      const P& s = seg[first].target();
+      const P &p = seg[first].source(), &q = seg[second].target();
+      if (CGAL::orientation(s, p, q) == CGAL::COLLINEAR &&
+          (p.x() - s.x()) * (q.x() - s.x()) + (p.y() - s.y()) * (q.y() - s.y()) > 0)
+        ++count;
+      return;
+    }
+    if (CGAL::do_intersect(seg[i], seg[j])) ++count;
+  });
+  return count;
 }
 
 /// \ingroup PkgIntrinsicParameterizationOptimizers
