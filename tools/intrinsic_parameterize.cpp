@@ -22,6 +22,7 @@
 #include <CGAL/Intrinsic_parameterization/IO/write_stats_json.h>
 
 #include <CGAL/Intrinsic_parameterization/IO/read_mesh.h>
+#include <CGAL/Intrinsic_parameterization/IO/read_vertex_normals.h>
 #include <CGAL/Intrinsic_parameterization/energies/ARAP_energy.h>
 #include <CGAL/Intrinsic_parameterization/energies/Conformal_energy.h>
 #include <CGAL/Intrinsic_parameterization/energies/Harmonic_energy.h>
@@ -35,6 +36,7 @@
 #include <boost/program_options.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -331,6 +333,7 @@ struct Phase_seconds {
 struct Run_context {
   const Cli_options& cli;
   const Mesh& mesh;
+  const std::vector<std::array<double, 3>>& normals; ///< the file's, by vertex (or empty)
   const Triangulation& input;
   const IP::Validation_result& validation;
   Phase_seconds seconds;
@@ -455,6 +458,7 @@ int run(Run_context& ctx) {
   const auto t_export = Clock::now();
   IP::IO::Export_options export_options;
   export_options.fit_unit_square = cli.fit_unit_square;
+  export_options.input_normals = ctx.normals;
   const IP::IO::Export_report rep =
       IP::IO::write_parameterization(cli.output_dir, res, export_options);
   info.seconds_export = seconds_since(t_export);
@@ -491,6 +495,7 @@ bool is_topology_failure(IP::Validation_code c) {
 struct Atlas_context {
   const Cli_options& cli;
   const Mesh& mesh;
+  const std::vector<std::array<double, 3>>& normals; ///< the file's, by vertex (or empty)
   const IP::Validation_result& validation;
   Clock::time_point start;
   double seconds_load, seconds_validation;
@@ -586,7 +591,9 @@ int run_atlas(const Atlas_context& ctx) {
   }
   const auto t = Clock::now();
   std::string error;
-  const IP::IO::Export_report rep = IP::IO::write_atlas(cli.output_dir, atlas);
+  IP::IO::Export_options export_options;
+  export_options.input_normals = ctx.normals;
+  const IP::IO::Export_report rep = IP::IO::write_atlas(cli.output_dir, atlas, export_options);
   const bool written = rep.ok;
   if (!written) error = rep.message;
   const double seconds_export = seconds_since(t);
@@ -707,12 +714,31 @@ int main(int argc, char** argv) {
 
     Mesh mesh;
     auto t = Clock::now();
-    IP::Validation_result vr = IP::read_disk_mesh(cli.mesh_path, mesh, read_options);
-    const double t_load = seconds_since(t);
+    std::vector<std::size_t> file_vertex;
+    IP::Validation_result vr = IP::read_disk_mesh(cli.mesh_path, mesh, read_options, &file_vertex);
     if (!vr.ok()) {
       print_input_error(cli.mesh_path, IP::validation_code_name(vr.code), vr.message);
       return EXIT_BAD_INPUT;
     }
+    // the file's own vertex normals for uv.obj (not after --repair, which
+    // may merge and split vertices)
+    std::vector<std::array<double, 3>> normals;
+    if (!cli.repair) {
+      const std::vector<std::array<double, 3>> by_file = IP::IO::read_vertex_normals(cli.mesh_path);
+      std::size_t given = 0;
+      if (!by_file.empty() && file_vertex.size() == mesh.number_of_vertices()) {
+        normals.resize(mesh.number_of_vertices(), by_file.front());
+        for (std::size_t v = 0; v < normals.size(); ++v) {
+          normals[v] = file_vertex[v] < by_file.size() ? by_file[file_vertex[v]]
+                                                       : IP::IO::internal::no_normal();
+          given += std::isfinite(normals[v][0]) ? 1 : 0;
+        }
+        vr.notices.push_back("uv.obj uses the file's own normals (" + std::to_string(given) +
+                             " of " + std::to_string(normals.size()) +
+                             " vertices; angle-weighted normals for the others)");
+      }
+    }
+    const double t_load = seconds_since(t);
     if (!cli.quiet) {
       for (const std::string& n : cli.ignored)
         std::cerr << "note: " << n << " has no effect with --no-flips\n";
@@ -725,7 +751,7 @@ int main(int argc, char** argv) {
     const IP::Validation_result check = IP::validate_disk_triangle_mesh(mesh, vopt);
     const double t_validation = seconds_since(t);
     if (cli.cut && (!cli.seams_path.empty() || is_topology_failure(check.code))) {
-      const Atlas_context actx{cli, mesh, vr, start, t_load, t_validation};
+      const Atlas_context actx{cli, mesh, normals, vr, start, t_load, t_validation};
       return with_energy(cli.energy,
                          [&](auto energy) { return run_atlas<decltype(energy)>(actx); });
     }
@@ -750,7 +776,7 @@ int main(int argc, char** argv) {
       return EXIT_BAD_INPUT;
     }
 
-    Run_context ctx{cli, mesh, input, vr, Phase_seconds(), start};
+    Run_context ctx{cli, mesh, normals, input, vr, Phase_seconds(), start};
     ctx.seconds.load = t_load;
     ctx.seconds.validation = t_validation;
     ctx.seconds.setup = t_setup;

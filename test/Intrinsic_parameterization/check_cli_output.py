@@ -113,12 +113,16 @@ def mapped_back(src, dst, transforms, group=None):
     open(dst, "w").write("\n".join(out + faces) + "\n")
 
 
+EXPECT_VN = None
+
+
 def check_viewer_import(out, fitted):
     """uv.obj as a viewer imports it."""
     v = vt = vn = 0
     lo, hi = float("inf"), -float("inf")
     mtllib = usemtl = None
     corners_ok = True
+    corners_ok_vn = [True]
     face_corners = []
     for ln in open(os.path.join(out, "uv.obj")):
         t = ln.split()
@@ -132,6 +136,8 @@ def check_viewer_import(out, fitted):
             hi = max(hi, float(t[1]), float(t[2]))
         elif t[0] == "vn":
             vn += 1
+            if EXPECT_VN is not None and [float(x) for x in t[1:4]] != EXPECT_VN:
+                corners_ok_vn[0] = False
         elif t[0] == "f":
             face_corners.append(t[1:])
         elif t[0] == "mtllib":
@@ -144,6 +150,8 @@ def check_viewer_import(out, fitted):
             corners_ok = corners_ok and len(idx) == 3 and \
                 1 <= int(idx[0]) <= v and 1 <= int(idx[1]) <= vt and 1 <= int(idx[2]) <= vn
     check(vn == v, "viewer: one vn per vertex (%d vn, %d v)" % (vn, v))
+    if EXPECT_VN is not None:
+        check(corners_ok_vn[0], "every vn is the input's own %r" % EXPECT_VN)
     check(corners_ok, "viewer: every face corner is v/vt/vn in range")
     if fitted:
         check(lo >= 0 and hi <= 1, "viewer: every vt in [0,1] (%r .. %r)" % (lo, hi))
@@ -219,8 +227,12 @@ def main():
     ap.add_argument("--expect-no-worse", action="store_true")
     ap.add_argument("--surface", help="the input mesh (OFF) for uv_energy.py --surface")
     ap.add_argument("--atlas", action="store_true", help="the output is an atlas")
+    ap.add_argument("--expect-vn", help="'x y z': every vn of uv.obj is this (the input's own)")
     ap.add_argument("args", nargs=argparse.REMAINDER)
     a = ap.parse_args()
+    global EXPECT_VN
+    if a.expect_vn:
+        EXPECT_VN = [float(x) for x in a.expect_vn.split()]
     args = a.args[1:] if a.args and a.args[0] == "--" else a.args
     if a.output:
         shutil.rmtree(a.output, ignore_errors=True)

@@ -205,7 +205,7 @@ endif()
 # check_cli_output.py (ATLAS: an atlas's outputs; SURFACE: uv_energy.py
 # --surface checks uv.obj against that input).
 function(ip_cli_check name)
-  cmake_parse_arguments(A "NO_WORSE;ATLAS" "SURFACE" "ARGS" ${ARGN})
+  cmake_parse_arguments(A "NO_WORSE;ATLAS" "SURFACE;VN" "ARGS" ${ARGN})
   set(extra)
   if(A_NO_WORSE)
     list(APPEND extra --expect-no-worse)
@@ -215,6 +215,9 @@ function(ip_cli_check name)
   endif()
   if(A_SURFACE)
     list(APPEND extra --surface ${A_SURFACE})
+  endif()
+  if(A_VN)
+    list(APPEND extra --expect-vn ${A_VN})
   endif()
   add_test(NAME cli_check_${name}
            COMMAND ${_ip_cli_python} ${CMAKE_CURRENT_LIST_DIR}/check_cli_output.py
@@ -253,6 +256,12 @@ endforeach()
 ip_cli_check(atlas_bear_seams ATLAS SURFACE ${_ip_cli_bear}
              ARGS ${_ip_cli_bear} --seams ${CMAKE_CURRENT_LIST_DIR}/data/closed/cgal_bear.dac.selection.txt
                   --quiet)
+# the input file's own normals reach uv.obj (also on the common subdivision's
+# new vertices): OBJ v//vn corners on an atlas, NOFF on a disk
+ip_cli_check(normals_obj_atlas ATLAS VN "0 0 1"
+             ARGS ${CMAKE_CURRENT_LIST_DIR}/data/normals/double_torus_g2_vn.obj --quiet)
+ip_cli_check(normals_noff_disk VN "0 1 0"
+             ARGS ${CMAKE_CURRENT_LIST_DIR}/data/normals/nefertiti_noff.off --quiet)
 ip_cli_check(atlas_holes ATLAS SURFACE ${_ip_cli_bad}/multiple_boundaries.off
              ARGS ${_ip_cli_bad}/multiple_boundaries.off --quiet)
 ip_cli_check(symmetric-dirichlet_greedy NO_WORSE

@@ -8,6 +8,7 @@
 
 #include <CGAL/Intrinsic_parameterization/IO/checker_texture.h>
 #include <CGAL/Intrinsic_parameterization/IO/read_intrinsic_obj.h>
+#include <CGAL/Intrinsic_parameterization/IO/read_vertex_normals.h>
 #include <CGAL/Intrinsic_parameterization/IO/write_intrinsic_obj.h>
 #include <CGAL/Intrinsic_parameterization/IO/write_layout_svg.h>
 #include <CGAL/Intrinsic_parameterization/IO/write_textured_obj.h>
@@ -980,4 +981,47 @@ BOOST_AUTO_TEST_CASE(svg_layout_100k_faces) {
   const long elements = balanced_elements(svg);
   BOOST_CHECK_GT(elements, 0);
   BOOST_CHECK_LT(elements, 400); // bins + legend, not one element per face
+}
+
+// read_vertex_normals(): OBJ corner normals (1-based and negative indices,
+// averaged per vertex, unit length), NOFF, PLY nx ny nz; nothing for a
+// plain OFF, a missing file or an OBJ without vn.
+BOOST_AUTO_TEST_CASE(vertex_normals_of_mesh_files) {
+  const std::string dir = fresh_dir("normals");
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir + "/" + name) << text;
+    return dir + "/" + name;
+  };
+  const auto obj = IO::read_vertex_normals(
+      write("a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvn 0 0 2\nvn 1 0 0\n"
+                     "f 1//1 2//1 3//2\nf 2/1/-2 4//-2 3//-1\n"));
+  BOOST_TEST_REQUIRE(obj.size() == 4u);
+  BOOST_TEST(obj[0][2] == 1.0); // 0 0 2 normalized
+  BOOST_TEST(obj[1][2] == 1.0); // twice 0 0 1
+  BOOST_TEST(obj[2][0] == 1.0); // vn 2 twice (2 and -1)
+  BOOST_TEST(obj[3][2] == 1.0); // vn -2 = vn 1
+  const auto mixed = IO::read_vertex_normals(
+      write("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn 1 0 0\nf 1//1 2//1 3//1\n"
+                     "f 1//2 3//2 2//2\n"));
+  BOOST_TEST_REQUIRE(mixed.size() == 3u);
+  BOOST_TEST(std::abs(mixed[0][0] - std::sqrt(0.5)) < 1e-15); // (0 0 1 + 1 0 0) / sqrt 2
+  BOOST_TEST(std::abs(mixed[0][2] - std::sqrt(0.5)) < 1e-15);
+  const auto noff = IO::read_vertex_normals(
+      write("b.off", "NOFF\n# comment\n3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 3 4\n3 0 1 2\n"));
+  BOOST_TEST_REQUIRE(noff.size() == 3u);
+  BOOST_TEST(noff[0][2] == 1.0);
+  BOOST_TEST(std::abs(noff[2][1] - 0.6) < 1e-15);
+  const auto ply = IO::read_vertex_normals(write(
+      "c.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\n"
+               "property double y\nproperty double z\nproperty double nx\nproperty double "
+               "ny\nproperty double nz\nelement face 1\nproperty list uchar int "
+               "vertex_indices\nend_header\n0 0 0 0 0 1\n1 0 0 0 1 0\n0 1 0 1 0 0\n3 0 1 2\n"));
+  BOOST_TEST_REQUIRE(ply.size() == 3u);
+  BOOST_TEST(ply[1][1] == 1.0);
+  BOOST_TEST(ply[2][0] == 1.0);
+  BOOST_TEST(IO::read_vertex_normals(write("d.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"))
+                 .empty());
+  BOOST_TEST(
+      IO::read_vertex_normals(write("e.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")).empty());
+  BOOST_TEST(IO::read_vertex_normals(dir + "/missing.obj").empty());
 }

@@ -45,11 +45,16 @@ struct Atlas_textured_mesh {
   Mesh mesh;
   Mesh::Property_map<Mesh::Vertex_index, Point_2> uv;
   std::vector<std::size_t> chart_of_face; ///< by face index of `mesh`
+  /// With input normals: the normal of each vertex of `mesh` (NaN where unknown).
+  std::vector<std::array<double, 3>> normal;
 };
 
-/// The union of the packed charts of `atlas` with their packed UVs.
+/// The union of the packed charts of `atlas` with their packed UVs; with
+/// `input_normals` (by input vertex index) also each vertex's normal.
 template <class Point_3>
-Atlas_textured_mesh atlas_textured_mesh(const Atlas_result<Point_3>& atlas) {
+Atlas_textured_mesh
+atlas_textured_mesh(const Atlas_result<Point_3>& atlas,
+                    const std::vector<std::array<double, 3>>* input_normals = nullptr) {
   typedef Atlas_textured_mesh::Mesh Mesh;
   Atlas_textured_mesh out;
   out.uv =
@@ -58,7 +63,8 @@ Atlas_textured_mesh atlas_textured_mesh(const Atlas_result<Point_3>& atlas) {
     const Atlas_chart<Point_3>& ac = atlas.charts[c];
     if (!ac.packed) continue;
     // its textured mesh: the subdivision, or the chart with its own UVs
-    auto add = [&](const auto& mesh, auto point_of, auto uv_of) {
+    auto to_input = [&](std::size_t v) { return ac.chart.input_vertex[v]; };
+    auto add = [&](const auto& mesh, auto point_of, auto uv_of, auto location_of) {
       std::vector<Mesh::Vertex_index> id(mesh.number_of_vertices());
       for (auto v : mesh.vertices()) {
         const auto p = point_of(v);
@@ -66,6 +72,8 @@ Atlas_textured_mesh atlas_textured_mesh(const Atlas_result<Point_3>& atlas) {
             CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())));
         const Eigen::Vector2d w = ac.offset + ac.scale * uv_of(v);
         out.uv[id[v.idx()]] = Atlas_textured_mesh::Point_2(w.x(), w.y());
+        if (input_normals)
+          out.normal.push_back(IO::internal::normal_at(location_of(v), *input_normals, to_input));
       }
       for (auto f : mesh.faces()) {
         std::vector<Mesh::Vertex_index> corners;
@@ -82,11 +90,17 @@ Atlas_textured_mesh atlas_textured_mesh(const Atlas_result<Point_3>& atlas) {
           [&](auto v) {
             const auto p = get(sub.uv_map(), v);
             return Eigen::Vector2d(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
-          });
+          },
+          [&](auto v) { return sub.location(v); });
     } else {
       add(
           ac.chart.mesh, [&](auto v) { return ac.chart.mesh.point(v); },
-          [&](auto v) { return ac.result.uv[v.idx()]; });
+          [&](auto v) { return ac.result.uv[v.idx()]; },
+          [&](auto v) {
+            Subdivision_vertex_location loc;
+            loc.input_vertex = v.idx();
+            return loc;
+          });
     }
   }
   return out;
@@ -102,21 +116,27 @@ namespace IO {
 /// density, with the images of the input edges; and, when a chart's
 /// triangulation changed, intrinsic.obj + intrinsic_lengths.txt, the charts'
 /// intrinsic triangulations (chart vertices, packed UVs, intrinsic faces and
-/// lengths). The faces of chart c form the group `chart_<c>` of uv.obj.
+/// lengths). The faces of chart c form the group `chart_<c>` of uv.obj;
+/// `options.input_normals` (by input vertex index) give its `vn` where
+/// finite (`write_normals` and `fit_unit_square` do not apply: normals are
+/// always written, and the layout is `Atlas_options`' packing).
 /// The checker has `checker_squares` squares across the texture (0:
 /// `automatic_checker_squares()` of the layout). The report lists the files
 /// and the first failure, and counts uv.obj's inverted triangles as written.
 template <class Point_3>
 Export_report write_atlas(const std::string& dir, const Atlas_result<Point_3>& atlas,
-                          bool write_texture = checker_png_supported(), int checker_squares = 0,
-                          int svg_size_px = 2048) {
+                          const Export_options& options) {
+  const bool write_texture = options.write_texture;
+  const int checker_squares = options.checker_squares;
+  const int svg_size_px = options.svg_size_px;
   Export_report rep;
   auto fail = [&](const std::string& message) {
     rep.ok = false;
     rep.message = message;
     return rep;
   };
-  const Atlas_textured_mesh t = atlas_textured_mesh(atlas);
+  const Atlas_textured_mesh t =
+      atlas_textured_mesh(atlas, options.input_normals.empty() ? nullptr : &options.input_normals);
   // the layout's extent and the fraction of its square the charts cover
   double lo[2] = {0, 0}, hi[2] = {0, 0}, covered = 0;
   bool any = false;
@@ -144,6 +164,7 @@ Export_report write_atlas(const std::string& dir, const Atlas_result<Point_3>& a
   o.checker_squares = rep.checker_squares;
   o.write_normals = true; // shared across the seams: smooth shading
   o.face_groups = t.chart_of_face;
+  o.vertex_normals = t.normal;
   Textured_obj_summary written;
   std::string error;
   if (!write_textured_obj(dir, t.mesh, t.uv, error, o, written)) return fail(error);
@@ -207,6 +228,7 @@ Export_report write_atlas(const std::string& dir, const Atlas_result<Point_3>& a
     rep.warnings.push_back("intrinsic.obj not written: an intrinsic edge has zero or non-finite "
                            "length, which intrinsic_lengths.txt cannot store");
   }
+  if (!options.write_layout_svg) return rep;
   Svg_layout_options svg;
   svg.size_px = svg_size_px;
   svg.colormap_label = internal::density_label(
@@ -217,6 +239,19 @@ Export_report write_atlas(const std::string& dir, const Atlas_result<Point_3>& a
     return fail(error);
   rep.files.push_back("layout.svg");
   return rep;
+}
+
+/// The same with the default `Export_options` but these (the layout is
+/// always the packed one; `fit_unit_square` is `Atlas_options`').
+template <class Point_3>
+Export_report write_atlas(const std::string& dir, const Atlas_result<Point_3>& atlas,
+                          bool write_texture = checker_png_supported(), int checker_squares = 0,
+                          int svg_size_px = 2048) {
+  Export_options options;
+  options.write_texture = write_texture;
+  options.checker_squares = checker_squares;
+  options.svg_size_px = svg_size_px;
+  return write_atlas(dir, atlas, options);
 }
 
 namespace internal {

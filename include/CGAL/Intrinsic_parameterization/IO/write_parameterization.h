@@ -82,7 +82,40 @@ struct Export_options {
   /// Checker squares per side of checker.png; 0 (default):
   /// `automatic_checker_squares()` of the layout.
   int checker_squares = 0;
+  /// The input mesh's own unit normals by input vertex index (e.g. from
+  /// `read_vertex_normals()`), used for the `vn` of uv.obj where finite
+  /// (a common-subdivision vertex on an input edge gets the normalized
+  /// interpolation of its endpoints'); empty (default): angle-weighted normals.
+  std::vector<std::array<double, 3>> input_normals;
 };
+
+namespace internal {
+
+// The normal at `loc` from per-input-vertex normals `normals` (`vertex` maps
+// the location's vertex indices to indices into `normals`); NaN when unknown.
+template <class Vertex_to_input>
+std::array<double, 3> normal_at(const Subdivision_vertex_location& loc,
+                                const std::vector<std::array<double, 3>>& normals,
+                                Vertex_to_input vertex) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto get_normal = [&](std::size_t v) {
+    const std::size_t i = vertex(v);
+    return i < normals.size() ? normals[i] : std::array<double, 3>{{nan, nan, nan}};
+  };
+  if (loc.input_vertex != Subdivision_vertex_location::npos) return get_normal(loc.input_vertex);
+  if (loc.edge_source == Subdivision_vertex_location::npos) return {{nan, nan, nan}};
+  const std::array<double, 3> a = get_normal(loc.edge_source), b = get_normal(loc.edge_target);
+  const double t = loc.edge_parameter;
+  std::array<double, 3> n = {
+      {(1 - t) * a[0] + t * b[0], (1 - t) * a[1] + t * b[1], (1 - t) * a[2] + t * b[2]}};
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (!(len > 0) || !std::isfinite(len)) return {{nan, nan, nan}};
+  for (double& c : n)
+    c /= len;
+  return n;
+}
+
+} // namespace internal
 
 namespace internal {
 
@@ -211,6 +244,15 @@ Export_report write_parameterization(const std::string& dir,
   obj_options.checker_squares = rep.checker_squares;
   Textured_obj_summary written;
   std::string error;
+  if (result.subdivision && !options.input_normals.empty()) {
+    const Common_subdivision& sub = *result.subdivision;
+    obj_options.vertex_normals.resize(sub.mesh().number_of_vertices());
+    for (auto v : sub.mesh().vertices())
+      obj_options.vertex_normals[v.idx()] = internal::normal_at(
+          sub.location(v), options.input_normals, [](std::size_t i) { return i; });
+  } else {
+    obj_options.vertex_normals = options.input_normals;
+  }
   if (result.subdivision) {
     if (!write_textured_obj(dir, result.subdivision->mesh(), result.subdivision->uv_map(), error,
                             obj_options, written))

@@ -118,6 +118,9 @@ struct Textured_obj_options {
   /// and around every vertex at the same position (so that a seam, whose
   /// vertices have one copy per side, shades smoothly).
   bool write_normals = false;
+  /// With `write_normals`: given normals by vertex index (e.g. the input
+  /// file's own), used where finite; the angle-weighted normal elsewhere.
+  std::vector<std::array<double, 3>> vertex_normals;
   /// When not empty: a group index per face (by face index), written as
   /// `g <group_prefix><index>` lines before each run of faces of one group
   /// (e.g. the charts of an atlas; viewers import the mesh as one object).
@@ -325,7 +328,15 @@ bool write_textured_obj(const std::string& dir, const CGAL::Surface_mesh<Point_3
         if (k < 3) t[std::size_t(k++)] = index[std::size_t(v)];
       if (k == 3) triangles.push_back(t);
     }
-    for (const auto& n : internal::angle_weighted_normals(xyz, triangles))
+    std::vector<std::array<double, 3>> normals = internal::angle_weighted_normals(xyz, triangles);
+    for (Vertex_index v : mesh.vertices()) {
+      const std::size_t i = std::size_t(v);
+      if (i < options.vertex_normals.size() && std::isfinite(options.vertex_normals[i][0]) &&
+          std::isfinite(options.vertex_normals[i][1]) &&
+          std::isfinite(options.vertex_normals[i][2]))
+        normals[index[i]] = options.vertex_normals[i];
+    }
+    for (const auto& n : normals)
       obj << "vn " << n[0] << ' ' << n[1] << ' ' << n[2] << '\n';
   }
   obj << "usemtl " << options.material_name << "\n";
