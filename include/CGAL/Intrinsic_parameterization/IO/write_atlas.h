@@ -378,6 +378,14 @@ std::string atlas_stats_json(const Atlas& atlas, const char* energy, bool divide
   j.member("validation", info.seconds_validation);
   j.member("cut", atlas.seconds_cut);
   j.member("parameterize", atlas.seconds_parameterize);
+  // of which: the charts' optimization (positions + flips) and common subdivisions
+  double optimize = 0, subdivision = 0;
+  for (const auto& c : atlas.charts) {
+    optimize += c.result.seconds_total;
+    subdivision += c.result.seconds_subdivision;
+  }
+  j.member("optimize", optimize);
+  j.member("subdivision", subdivision);
   j.member("pack", atlas.seconds_pack);
   j.member("export", info.seconds_export);
   j.member("total", info.seconds_total);
