@@ -14,17 +14,35 @@
 // (kept only when it lowers the energy further) cuts the number of
 // iterations on meshes where local/global converges slowly. Start: the given UV map (warm start),
 // or the conformal map, or Tutte's embedding where the conformal map has inverted triangles.
+// Injective mode (`Optimizer_options::injective`): the start is checked to be
+// positively oriented everywhere (exact predicate), and each iteration
+// moves from the current map towards the global step's solution only as far
+// as every triangle stays positively oriented (injective_line_search.h).
+// Any step in [0, 1] of that segment keeps the energy monotone: for the
+// fixed rotations R the global step minimizes a convex quadratic Q_R with
+// Q_R(current) = E(current) and E <= Q_R everywhere (E = min over R of Q_R),
+// so E(u + t (G - u)) <= Q_R(u + t (G - u)) <= E(u) for t in [0, 1]. An
+// accelerated iterate is kept only when it is also positively oriented.
+// Bounded steps stall where the unconstrained iteration would invert
+// triangles (ARAP has no barrier: the constrained infimum is degenerate), so
+// a call that had to bound a step continues with projected Newton on ARAP
+// plus a barrier active only below 10% of a triangle's area
+// (ARAP_barrier_energy.h), and keeps that result when its ARAP energy is
+// lower. Measured on gpparam_camel_head: bounded local/global alone stalls
+// at 1.35x the unconstrained energy, with the barrier Newton 1.0004x.
 
 #ifndef CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_ARAP_OPTIMIZER_H
 #define CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_ARAP_OPTIMIZER_H
 
 #include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
+#include <CGAL/Intrinsic_parameterization/energies/ARAP_barrier_energy.h>
 #include <CGAL/Intrinsic_parameterization/energies/ARAP_energy.h>
 #include <CGAL/Intrinsic_parameterization/energies/triangle_energy.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Conformal_optimizer.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Newton_optimizer.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_options.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_workspace.h>
+#include <CGAL/Intrinsic_parameterization/optimizers/injective_line_search.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/linear_solver.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/optimizer_common.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/sparse_assembly.h>
@@ -57,23 +75,36 @@ class ARAP_local_global {
         m_ws(options.workspace ? *options.workspace : m_local_workspace) {}
 
   Optimizer_result run() {
-    if (check_triangulation(m_tr, m_options, m_r) && start() && set_up_system()) iterate();
+    if (check_triangulation(m_tr, m_options, m_r) && start() && set_up_system()) {
+      iterate();
+      if (m_options.injective && m_r.ok() && m_bounded > 0) refine_with_barrier();
+    }
     m_r.seconds = m_timer.seconds();
     if (m_options.verbose && m_started)
       m_log << "arap: " << (m_r.ok() ? "ok" : m_r.message) << ", " << m_r.iterations
             << " iterations, " << (m_r.converged ? "converged" : "not converged")
-            << (m_r.hit_iteration_cap ? " (cap)" : "") << " (" << m_accelerated
-            << " accelerated), energy " << m_r.energy << ", " << m_r.inverted_triangles
+            << (m_r.hit_iteration_cap ? " (cap)" : "") << " (" << m_accelerated << " accelerated"
+            << (m_options.injective ? ", " : "")
+            << (m_options.injective
+                    ? std::to_string(m_bounded) + " bounded steps, " +
+                          std::to_string(m_frozen_steps) + " with frozen vertices, " +
+                          std::to_string(m_newton_iterations) + " barrier Newton"
+                    : "")
+            << "), energy " << m_r.energy << ", " << m_r.inverted_triangles
             << " non-positive triangles, " << m_r.seconds << " s\n";
     return m_r;
   }
 
  private:
-  // The given UVs (warm start), else the conformal map, else Tutte's.
+  // The given UVs (warm start), else the conformal map, else Tutte's; in
+  // injective mode, verified to be positively oriented (exactly).
   bool start() {
     m_faces = face_data(m_tr);
     m_warm = !m_uv.empty();
-    if (m_warm) return check_uv(m_tr, m_uv, m_r);
+    if (m_warm)
+      return check_uv(m_tr, m_uv, m_r) &&
+             (!m_options.injective ||
+              check_positive_orientation(m_tr, m_uv, m_r, Optimizer_status::INITIAL_UV_INVERTED));
     Optimizer_options quiet = m_options;
     quiet.verbose = false;
     const Optimizer_result c = conformal_map(m_tr, m_uv, quiet);
@@ -81,7 +112,11 @@ class ARAP_local_global {
     if (m_options.verbose)
       m_log << "arap: conformal start " << (c.ok() ? "has inverted triangles" : c.message)
             << ", starting from Tutte\n";
-    return tutte_start(m_tr, m_faces, quiet, m_uv, m_r);
+    // (Tutte's map is checked exactly; its scaling to the surface area could
+    // in principle round a sliver to zero area)
+    return tutte_start(m_tr, m_faces, quiet, m_uv, m_r) &&
+           (!m_options.injective ||
+            check_positive_orientation(m_tr, m_uv, m_r, Optimizer_status::NOT_INJECTIVE));
   }
 
   // The first vertex that touches a nondegenerate triangle is pinned; the
@@ -203,12 +238,59 @@ class ARAP_local_global {
     Eigen::Map<Eigen::VectorXd>(m_A.data(), m_dim).noalias() -= m_dG.leftCols(m_stored) * m_theta;
     if (!m_theta.allFinite() || !m_A.allFinite()) return false;
     write(m_A, m_uv);
+    if (m_options.injective && !all_positively_oriented(m_faces, m_uv)) return false;
     const double E_aa = raw_energy(m_energy, m_faces, m_uv);
     if (!(E_aa < E_plain)) return false;
     E_plain = E_aa;
     m_U = m_A;
     ++m_accelerated;
     return true;
+  }
+
+  // Injective mode: replaces `step` (the global step's solution) by the
+  // largest step from m_uv towards it that keeps every triangle positively
+  // oriented and the energy at most `E` (see the file comment), and returns
+  // its energy (`E` and m_uv itself when no step is found).
+  double bounded_step(double E, UV_map& step) {
+    m_target = step;
+    const Injective_step s = injective_line_search(
+        m_faces, m_uv, m_target, m_options.max_step_fraction, E,
+        [this](const UV_map& u) { return raw_energy(m_energy, m_faces, u); }, step);
+    if (s.bounded) ++m_bounded;
+    if (s.frozen) ++m_frozen_steps;
+    return s.energy;
+  }
+
+  // Injective mode, after a call that had to bound its steps: projected
+  // Newton on ARAP_barrier_energy(1, 0.1) from the result (injective, so a
+  // valid start of the barrier energy), with the call's iteration budget
+  // and pause, and a relative tolerance of at least 1e-6 (its last
+  // iterations gain less than that: 1e-9 costs three times the iterations
+  // on gpparam_camel_head for a 5e-5 lower energy). Kept when its ARAP
+  // energy is lower; the iterations are added to the call's.
+  void refine_with_barrier() {
+    Optimizer_options o = m_options;
+    o.relative_energy_tolerance = std::max(o.relative_energy_tolerance, 1e-6);
+    o.gradient_tolerance = 0;
+    UV_map uv = m_uv;
+    const Optimizer_result n =
+        minimize_projected_newton(ARAP_barrier_energy(1.0, 0.1), m_tr, uv, o);
+    if (!n.ok()) {
+      if (m_options.verbose) m_log << "arap: barrier Newton failed (" << n.message << ")\n";
+      return;
+    }
+    const double E = raw_energy(m_energy, m_faces, uv);
+    if (m_options.verbose)
+      m_log << "arap: barrier Newton, " << n.iterations << " iterations, ARAP energy " << E
+            << (E < m_r.energy ? "" : " (not lower: discarded)") << "\n";
+    if (!(E < m_r.energy)) return;
+    m_uv.swap(uv);
+    m_r.iterations += n.iterations;
+    m_r.converged = n.converged;
+    m_r.hit_iteration_cap = n.hit_iteration_cap;
+    m_r.energy_history.push_back(E);
+    m_newton_iterations = n.iterations;
+    finish_result(m_energy, m_tr, m_faces, m_uv, m_timer, m_r);
   }
 
   // Local/global steps (accelerated when it pays) until the relative
@@ -244,11 +326,16 @@ class ARAP_local_global {
         break;
       }
       write(m_G, uv_plain);
-      double E_new = raw_energy(m_energy, m_faces, uv_plain);
+      double E_new =
+          m_options.injective ? bounded_step(E, uv_plain) : raw_energy(m_energy, m_faces, uv_plain);
       const bool used_aa = m_depth > 0 && accelerate(E_new);
       if (!used_aa) {
         m_uv.swap(uv_plain);
-        m_U = m_G;
+        if (m_options.injective) // the iterate is the bounded step, not m_G
+          for (int i = 0; i < m_nf; ++i)
+            m_U.row(i) = m_uv[m_free_vertex[i]].transpose();
+        else
+          m_U = m_G;
       }
       const double decrease = E - E_new;
       E = E_new;
@@ -288,6 +375,9 @@ class ARAP_local_global {
   Sparse_spd_solver* m_solver = nullptr;
   // Anderson acceleration
   int m_depth = 0, m_stored = 0, m_next_column = 0, m_accelerated = 0;
+  // injective mode: the global step's solution, the steps bounded by a degeneracy
+  UV_map m_target;
+  int m_bounded = 0, m_frozen_steps = 0, m_newton_iterations = 0;
   Eigen::Index m_dim = 0;
   Eigen::MatrixXd m_dF, m_dG, m_A, m_U;
   Eigen::VectorXd m_f, m_f_prev, m_g_prev, m_theta;
@@ -320,9 +410,21 @@ class ARAP_local_global {
 ///   `options.pause_relative_decrease` · |E| (neither). The energy is
 ///   monotone non-increasing.
 ///
+/// - injective mode (`options.injective`): the start (given, conformal or
+///   Tutte) must have every triangle positively oriented (exact predicate;
+///   else INITIAL_UV_INVERTED for a given map, NOT_INJECTIVE for Tutte's),
+///   and each iteration takes the largest step towards the global step's
+///   solution, min(1, `options.max_step_fraction` · t_flip) halved as
+///   needed, that keeps every triangle positively oriented and does not
+///   increase the energy; an accelerated iterate must be positively
+///   oriented too. Every iterate, the result included, then has
+///   `inverted_triangles == 0`. A triangle that the unconstrained iteration
+///   would invert can get very thin: the energy stays above the
+///   unconstrained one where the constraint is active.
+///
 /// Zero-area triangles contribute no energy and get the weak spring of
-/// `harmonic_map()` in the Laplacian. Injectivity is not
-/// guaranteed: see `inverted_triangles`.
+/// `harmonic_map()` in the Laplacian. Outside the injective mode
+/// injectivity is not guaranteed: see `inverted_triangles`.
 template <class GT>
 Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map& uv,
                                    const Optimizer_options& options = Optimizer_options()) {

@@ -154,7 +154,7 @@ struct Optimizer_options {
   /// the UV area, does not change; the raw one is then in surface units).
   bool normalize_conformal_area = true;
 
-  /// Projected Newton: the initial trial step is
+  /// Projected Newton and injective ARAP: the initial trial step is
   /// min(1, max_step_fraction · t_flip), t_flip the smallest step at which
   /// some UV triangle degenerates.
   double max_step_fraction = 0.8;
@@ -182,6 +182,15 @@ struct Optimizer_options {
   /// scaled about the circle centre so that its UV area equals the surface
   /// area (SD and ARAP are not scale invariant).
   bool normalize_start_area = true;
+  /// ARAP: injective mode. The start must be (given UVs) or is (conformal
+  /// map if it has no inverted triangle, else Tutte's embedding) positively
+  /// oriented on every triangle by the exact predicate, and every iteration
+  /// moves towards its local/global solution only as far as every triangle
+  /// stays positively oriented (`max_step_fraction` of the first
+  /// degeneracy, see optimizers/injective_line_search.h). Off by default:
+  /// it can end at a higher energy than the unconstrained iteration, which
+  /// is the paper's ARAP.
+  bool injective = false;
   /// ARAP: depth (number of previous iterates) of the Anderson acceleration
   /// of the local/global iterations; 0 gives plain local/global.
   int arap_anderson_depth = 5;
@@ -250,6 +259,10 @@ struct Optimizer_options {
   }
   Optimizer_options& set_newton_extrapolation(bool b) {
     newton_extrapolation = b;
+    return *this;
+  }
+  Optimizer_options& set_injective(bool b) {
+    injective = b;
     return *this;
   }
   Optimizer_options& set_arap_anderson_depth(int m) {
