@@ -84,13 +84,15 @@ struct Cli_options {
   std::size_t max_outer = IP::Alternation_options().max_outer;
   double min_flip_gain = IP::Alternation_options::automatic_min_relative_flip_gain;
   bool compare_baseline = false;
+  int injective = -1; ///< --injective (1), --no-injective (0), neither (-1: by energy)
   int max_iterations = IP::Optimizer_options().max_iterations;
   double tolerance = IP::Optimizer_options().relative_energy_tolerance;
   bool allow_degenerate = false, strict = false, quiet = false;
-  bool cut = true;                  ///< --cut auto (default) or none
-  std::string seams_path;           ///< --seams FILE
-  bool fit_unit_square = true;      ///< --uv-scale fit (default) or raw (atlas mode)
-  std::vector<std::string> ignored; ///< flip options given with --no-flips
+  bool cut = true;                            ///< --cut auto (default) or none
+  std::string seams_path;                     ///< --seams FILE
+  bool fit_unit_square = true;                ///< --uv-scale fit (default) or raw (atlas mode)
+  std::vector<std::string> ignored;           ///< flip options given with --no-flips
+  std::vector<std::string> ignored_by_energy; ///< options that only apply to other energies
 };
 
 struct Usage_error {
@@ -176,6 +178,10 @@ po::options_description visible_options() {
      "positions to convergence once more and stop (0 = flip until a pass flips nothing, the "
      "paper's Algorithm 1; default: 1e-5 for symmetric-dirichlet and arap, 0 for harmonic and "
      "conformal)")
+    ("injective",
+     "arap: keep every UV triangle positively oriented (start from an inversion-free map, "
+     "steps bounded by the first inversion; flips are inversion-free anyway)")
+    ("no-injective", "arap: the unconstrained local/global iteration (the paper's ARAP)")
     ("compare-baseline",
      "also run the positions-only baseline on the input triangulation and report relative "
      "energy and time (the baseline runs before and after, and its faster run is compared)")
@@ -293,6 +299,13 @@ Cli_options parse_command_line(int argc, char** argv, bool& help) {
          {"order", "seed", "flip-every", "first-flip-decrease", "max-outer", "min-flip-gain"})
       if (vm.count(name)) o.ignored.push_back(std::string("--") + name);
   o.compare_baseline = vm.count("compare-baseline") > 0;
+  if (vm.count("injective") && vm.count("no-injective"))
+    throw Usage_error{"--injective and --no-injective exclude each other"};
+  if (vm.count("injective") || vm.count("no-injective")) {
+    o.injective = vm.count("injective") ? 1 : 0;
+    if (o.energy != Energy_kind::ARAP)
+      o.ignored_by_energy.push_back(vm.count("injective") ? "--injective" : "--no-injective");
+  }
   if (vm.count("cut")) {
     const std::string c = vm["cut"].as<std::string>();
     if (c != "auto" && c != "none")
@@ -333,6 +346,15 @@ std::string file_name_of(const std::string& path) {
   return std::filesystem::path(path).filename().string();
 }
 
+// --injective / --no-injective, else the default: injective for ARAP (its
+// energy is within 1% of the unconstrained one on most of the corpus, see
+// benchmark/README.md, "Injective ARAP"). The other energies have no
+// injective mode: symmetric Dirichlet is injective by its barrier.
+bool injective_mode(const Cli_options& cli) {
+  if (cli.energy != Energy_kind::ARAP) return false;
+  return cli.injective != 0;
+}
+
 IP::Parameterization_options make_options(const Cli_options& cli) {
   IP::Parameterization_options o;
   o.set_flips(cli.flips);
@@ -344,6 +366,7 @@ IP::Parameterization_options make_options(const Cli_options& cli) {
   o.set_max_outer_iterations(cli.max_outer);
   o.set_min_relative_flip_gain(cli.min_flip_gain);
   o.optimizer.max_iterations = cli.max_iterations;
+  o.optimizer.injective = injective_mode(cli);
   o.optimizer.relative_energy_tolerance = cli.tolerance;
   o.validation.allow_degenerate_faces = cli.allow_degenerate;
   o.validation.strict = cli.strict;
@@ -704,6 +727,8 @@ int main(int argc, char** argv) {
     if (!cli.quiet) {
       for (const std::string& n : cli.ignored)
         std::cerr << "note: " << n << " has no effect with --no-flips\n";
+      for (const std::string& n : cli.ignored_by_energy)
+        std::cerr << "note: " << n << " only applies to --energy arap\n";
       for (const std::string& n : vr.notices)
         std::cerr << "note: " << n << "\n";
     }

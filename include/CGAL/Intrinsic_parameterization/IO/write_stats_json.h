@@ -157,6 +157,7 @@ void write_options(Json_writer& j, const Parameterization_result<GT>& res) {
   j.member("min_flip_gain", alt.min_relative_flip_gain);
   j.member("max_iterations", opt.optimizer.max_iterations);
   j.member("tolerance", opt.optimizer.relative_energy_tolerance);
+  j.member("injective", opt.optimizer.injective);
   j.member("allow_degenerate", opt.validation.allow_degenerate_faces);
   j.member("strict", opt.validation.strict);
   j.end_object();
