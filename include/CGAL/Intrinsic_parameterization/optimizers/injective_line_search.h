@@ -156,7 +156,8 @@ Injective_step injective_line_search(const std::vector<Face_data>& faces, const 
   }
   UV_map candidate;
   double tf = 0, Ef = E_from;
-  if (bounded_step_along(faces, from, df, fraction, E_from, energy, candidate, tf, Ef) &&
+  if (df.squaredNorm() > 0 && // (every moving vertex frozen: no candidate)
+      bounded_step_along(faces, from, df, fraction, E_from, energy, candidate, tf, Ef) &&
       (s.step == 0 || Ef < s.energy)) {
     out.swap(candidate);
     s.step = tf;
