@@ -79,6 +79,7 @@ def parameterize(
     allow_degenerate: bool = False,
     common_subdivision: bool = True,
     progress: Optional[Callable[[Dict[str, Any]], None]] = None,
+    injective: Optional[bool] = None,
 ) -> Result: ...
 def write_parameterization(result: Result, directory: str) -> Dict[str, Any]: ...
 

@@ -493,6 +493,13 @@ make_options(bool flips, const py::object& init, const std::string& order, const
   return o;
 }
 
+// The command-line tool's --injective / --no-injective: None is its
+// default, injective for ARAP (the only energy with the mode).
+bool injective_option(const py::object& o, Energy_kind energy) {
+  if (energy != Energy_kind::ARAP) return false;
+  return o.is_none() ? true : o.cast<bool>();
+}
+
 // ---------------------------------------------------------------- the result
 
 // A finished run as Python sees it: the C++ result and the input faces as given.
@@ -688,12 +695,13 @@ Py_result parameterize(const py::handle& V, const py::handle& F, const std::stri
                        const py::object& max_outer, const py::object& min_flip_gain,
                        bool compare_baseline, const py::object& max_iterations,
                        const py::object& tolerance, bool allow_degenerate, bool common_subdivision,
-                       const py::object& progress) {
+                       const py::object& progress, const py::object& injective) {
   auto run = std::make_shared<Run>();
   run->energy = parse_energy(energy);
   run->options = make_options(flips, init, order, seed, flip_every, first_flip_decrease,
                               warm_flip_every, max_outer, min_flip_gain, compare_baseline,
                               max_iterations, tolerance, allow_degenerate, common_subdivision);
+  run->options.optimizer.injective = injective_option(injective, run->energy);
   run->allow_degenerate = allow_degenerate;
   run->points = points_from(V);
   run->faces = faces_from(F);
@@ -740,6 +748,7 @@ Py_atlas parameterize_atlas(const py::handle& V, const py::handle& F, const std:
   options.parameterization = make_options(flips, py::none(), "queue", py::none(), py::none(),
                                           py::none(), py::none(), py::none(), py::none(), false,
                                           max_iterations, tolerance, allow_degenerate, true);
+  options.parameterization.optimizer.injective = injective_option(py::none(), kind);
   if (!(gutter_px >= 0) || !std::isfinite(gutter_px))
     throw py::value_error("gutter_px must be finite and >= 0");
   if (texture_size < 8) throw py::value_error("texture_size must be at least 8");
@@ -1013,9 +1022,9 @@ Arrays are built on each access.)doc")
       py::arg("min_flip_gain") = py::none(), py::arg("compare_baseline") = false,
       py::arg("max_iterations") = py::none(), py::arg("tolerance") = py::none(),
       py::arg("allow_degenerate") = false, py::arg("common_subdivision") = true,
-      py::arg("progress") = py::none(),
+      py::arg("progress") = py::none(), py::arg("injective") = py::none(),
       (std::string(
-           R"doc(parameterize(V, F, energy="symmetric_dirichlet", flips=True, init=None, order="queue", seed=None, flip_every=None, first_flip_decrease=None, warm_flip_every=None, max_outer=None, min_flip_gain=None, compare_baseline=False, max_iterations=None, tolerance=None, allow_degenerate=False, common_subdivision=True, progress=None) -> Result
+           R"doc(parameterize(V, F, energy="symmetric_dirichlet", flips=True, init=None, order="queue", seed=None, flip_every=None, first_flip_decrease=None, warm_flip_every=None, max_outer=None, min_flip_gain=None, compare_baseline=False, max_iterations=None, tolerance=None, allow_degenerate=False, common_subdivision=True, progress=None, injective=None) -> Result
 
 Parameterizes the disk-topology triangle mesh (V, F) for `energy`
 ("harmonic", "conformal", "symmetric_dirichlet", "arap"), alternating UV
@@ -1030,7 +1039,9 @@ V: (n, 3) and F: (m, 3) array-likes of any real/integer dtype and layout
   min_flip_gain: see `intrinsic_parameterize --help`;
   compare_baseline: also run the positions-only baseline;
   max_iterations, tolerance: of the iterative position optimizers;
-  allow_degenerate: accept exactly degenerate triangles.
+  allow_degenerate: accept exactly degenerate triangles;
+  injective: ARAP keeps every UV triangle positively oriented (None: True
+    for "arap", as the tool's default; ignored by the other energies).
 common_subdivision=False skips the texture-ready result (subdivision None,
 write_parameterization() refused).
 

@@ -82,6 +82,7 @@ CASES = [(e, []) for e in ENERGIES] + [
     ("arap", ["--order", "random", "--seed", "7", "--flip-every", "5"]),
     ("harmonic", ["--init", "input", "--order", "greedy"]),
     ("conformal", ["--compare-baseline"]),
+    ("arap", ["--no-injective"]),
 ]
 
 
@@ -89,8 +90,9 @@ def py_options(args):
     o, i = {}, 0
     while i < len(args):
         name = args[i][2:].replace("-", "_")
-        if name in ("no_flips", "compare_baseline"):
-            o["flips" if name == "no_flips" else name] = name != "no_flips"
+        if name in ("no_flips", "compare_baseline", "injective", "no_injective"):
+            key = name[3:] if name.startswith("no_") else name
+            o[key] = not name.startswith("no_")
             i += 1
             continue
         v = args[i + 1]

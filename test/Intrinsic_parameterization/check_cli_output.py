@@ -170,6 +170,12 @@ def main():
         check(mono or key == "conformal", "raw energy non-increasing along the records")
     if not stats["options"]["flips"]:
         check(stats["flips"]["total"] == 0 and len(records) == 1, "--no-flips: no flip")
+    if stats["options"].get("injective"):
+        check(stats["inverted_triangles"] == 0 and stats["degenerate_uv_triangles"] == 0,
+              "injective: no inverted or degenerate UV triangle")
+        # (the common subdivision's pieces of a positive triangle may be
+        # slivers that round to zero UV area, never to a negative one)
+        check(ev["inverted"] == 0, "injective: the evaluator finds no inverted triangle in uv.obj")
     its = stats["iterations"]
     if its.get("stopped_by_flip_gain"):
         check(stats["options"]["min_flip_gain"] > 0, "stopped by a positive --min-flip-gain")

@@ -90,6 +90,8 @@ ip_cli_expect(usage_unknown_energy EXPECT 2 STDERR "unknown energy 'mips'"
               ARGS ${_ip_cli_mesh} --output @OUT@ --energy mips)
 ip_cli_expect(usage_flips_and_no_flips EXPECT 2 STDERR "exclude each other"
               ARGS ${_ip_cli_mesh} --output @OUT@ --flips --no-flips)
+ip_cli_expect(usage_injective_and_no_injective EXPECT 2 STDERR "exclude each other"
+              ARGS ${_ip_cli_mesh} --output @OUT@ --energy arap --injective --no-injective)
 ip_cli_expect(usage_negative_seed EXPECT 2 STDERR "--seed expects an integer"
               ARGS ${_ip_cli_mesh} --output @OUT@ --seed -1)
 ip_cli_expect(usage_zero_max_outer EXPECT 2 STDERR "--max-outer expects an integer"
@@ -224,6 +226,9 @@ ip_cli_check(arap_min_flip_gain_0 NO_WORSE
 # a gain large enough to stop this mesh's alternation before a pass without flips
 ip_cli_check(symmetric-dirichlet_min_flip_gain NO_WORSE
              ARGS ${_ip_cli_mesh} --min-flip-gain 1e-4 --compare-baseline --quiet)
+# ARAP is injective by default; the unconstrained iteration on request
+ip_cli_check(arap_no_injective NO_WORSE
+             ARGS ${_ip_cli_mesh} --energy arap --no-injective --compare-baseline --quiet)
 ip_cli_check(arap_flip_every
              ARGS ${_ip_cli_mesh} --energy arap --flip-every 5 --max-outer 50 --quiet)
 ip_cli_check(symmetric-dirichlet_first_flip_decrease NO_WORSE

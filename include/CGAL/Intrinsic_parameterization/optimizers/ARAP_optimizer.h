@@ -264,10 +264,11 @@ class ARAP_local_global {
   // Injective mode, after a call that had to bound its steps: projected
   // Newton on ARAP_barrier_energy(1, 0.1) from the result (injective, so a
   // valid start of the barrier energy), with the call's iteration budget
-  // and pause, and a relative tolerance of at least 1e-6 (its last
-  // iterations gain less than that: 1e-9 costs three times the iterations
-  // on gpparam_camel_head for a 5e-5 lower energy). Kept when its ARAP
-  // energy is lower; the iterations are added to the call's.
+  // and pause, and a relative tolerance of at least 1e-6 (positions only on
+  // gpparam_camel_head, 1e-9 takes 57 iterations instead of 20 for a 7e-6
+  // relatively lower ARAP energy). The gradient test is off: its threshold
+  // is in units of the caller's energy. Kept when its ARAP energy is lower;
+  // the iterations are added to the call's.
   void refine_with_barrier() {
     Optimizer_options o = m_options;
     o.relative_energy_tolerance = std::max(o.relative_energy_tolerance, 1e-6);
