@@ -49,29 +49,35 @@ inline double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
 
+/// Smallest t > 0 at which the triangle (a, b, c) moved by (da, db, dc)
+/// degenerates: the smallest positive root of det(t) = A t² + B t + C, the
+/// doubled signed area of the moved triangle (+inf if none).
+inline double triangle_step_to_degeneracy(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                          const Eigen::Vector2d& c, const Eigen::Vector2d& da,
+                                          const Eigen::Vector2d& db, const Eigen::Vector2d& dc) {
+  const Eigen::Vector2d e1 = b - a, e2 = c - a, d1 = db - da, d2 = dc - da;
+  const double A = cross2(d1, d2), B = cross2(e1, d2) + cross2(d1, e2), C = cross2(e1, e2);
+  const double inf = std::numeric_limits<double>::infinity();
+  if (A == 0) return B < 0 ? -C / B : inf;
+  const double disc = B * B - 4 * A * C;
+  if (disc < 0) return inf;
+  const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));
+  double t = inf;
+  const double r1 = q / A, r2 = q != 0 ? C / q : inf;
+  if (r1 > 0) t = std::min(t, r1);
+  if (r2 > 0) t = std::min(t, r2);
+  return t;
+}
+
 /// Smallest t > 0 with det(U + t dU) = 0 over all triangles, +inf if none
-/// (U = [u_j - u_i, u_k - u_i], dU the same for the direction `d`).
+/// (U = [u_j - u_i, u_k - u_i], dU the same for the packed direction `d`).
 inline double max_step_to_degeneracy(const std::vector<Face_data>& faces, const UV_map& uv,
                                      const Eigen::VectorXd& d) {
   double t_min = std::numeric_limits<double>::infinity();
   for (const Face_data& f : faces) {
-    const Eigen::Vector2d a = uv[f.v[1]] - uv[f.v[0]], b = uv[f.v[2]] - uv[f.v[0]];
-    const Eigen::Vector2d da = d.segment<2>(2 * f.v[1]) - d.segment<2>(2 * f.v[0]);
-    const Eigen::Vector2d db = d.segment<2>(2 * f.v[2]) - d.segment<2>(2 * f.v[0]);
-    // det(t) = A t² + B t + C
-    const double A = cross2(da, db), B = cross2(a, db) + cross2(da, b), C = cross2(a, b);
-    double t = std::numeric_limits<double>::infinity();
-    if (A == 0) {
-      if (B < 0) t = -C / B;
-    } else {
-      const double disc = B * B - 4 * A * C;
-      if (disc >= 0) {
-        const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));
-        const double r1 = q / A, r2 = q != 0 ? C / q : std::numeric_limits<double>::infinity();
-        if (r1 > 0) t = std::min(t, r1);
-        if (r2 > 0) t = std::min(t, r2);
-      }
-    }
+    const double t =
+        triangle_step_to_degeneracy(uv[f.v[0]], uv[f.v[1]], uv[f.v[2]], d.segment<2>(2 * f.v[0]),
+                                    d.segment<2>(2 * f.v[1]), d.segment<2>(2 * f.v[2]));
     if (t < t_min) t_min = t;
   }
   return t_min;

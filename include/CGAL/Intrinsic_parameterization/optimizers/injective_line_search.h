@@ -35,29 +35,6 @@ namespace CGAL {
 namespace Intrinsic_parameterization {
 namespace internal {
 
-/// Smallest t > 0 at which the triangle (a, b, c) moved by (da, db, dc)
-/// degenerates: the smallest positive root of det(t) = A t² + B t + C, the
-/// doubled signed area of the moved triangle (+inf if none). (The same
-/// quadratic as `max_step_to_degeneracy()`, which takes the minimum over all
-/// triangles of one packed direction; here per triangle, for the vertex
-/// freezing below.)
-inline double triangle_step_to_degeneracy(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                                          const Eigen::Vector2d& c, const Eigen::Vector2d& da,
-                                          const Eigen::Vector2d& db, const Eigen::Vector2d& dc) {
-  const Eigen::Vector2d e1 = b - a, e2 = c - a, d1 = db - da, d2 = dc - da;
-  const double A = cross2(d1, d2), B = cross2(e1, d2) + cross2(d1, e2), C = cross2(e1, e2);
-  const double inf = std::numeric_limits<double>::infinity();
-  if (A == 0) return B < 0 ? -C / B : inf;
-  const double disc = B * B - 4 * A * C;
-  if (disc < 0) return inf;
-  const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));
-  double t = inf;
-  const double r1 = q / A, r2 = q != 0 ? C / q : inf;
-  if (r1 > 0) t = std::min(t, r1);
-  if (r2 > 0) t = std::min(t, r2);
-  return t;
-}
-
 /// What `injective_line_search()` did.
 struct Injective_step {
   /// The accepted step in [0, 1] along the chosen direction (0: no step was
