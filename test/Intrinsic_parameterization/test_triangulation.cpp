@@ -5,6 +5,7 @@
 
 #include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_parameterization/planar_intrinsic_Delaunay.h>
+#include <CGAL/Intrinsic_parameterization/internal/float_environment.h>
 
 #include "test_support.h"
 
@@ -20,6 +21,7 @@
 #include <filesystem>
 
 #include <cmath>
+#include <limits>
 #include <deque>
 #include <random>
 #include <set>
@@ -39,15 +41,15 @@ using ip_test::repo_mesh;
 namespace {
 
 const std::vector<std::string> kRepoMeshes = {
-    "cgal_nefertiti", "instyx_cathead",        "optcuts_cat", "instyx_hemisphere_small",
+    "cgal_nefertiti", "instyx_cathead",        "optcuts_cat",  "instyx_hemisphere_small",
     "libigl_grid",    "cgal_alstom_test4_cc0", "cgal_patch-20"};
 
 double mesh_area(const Mesh& m) {
   double a = 0;
   for (auto f : m.faces()) {
     auto h = m.halfedge(f);
-    a += std::sqrt(CGAL::to_double(CGAL::squared_area(
-        m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h))))));
+    a += std::sqrt(CGAL::to_double(CGAL::squared_area(m.point(m.source(h)), m.point(m.target(h)),
+                                                      m.point(m.target(m.next(h))))));
   }
   return a;
 }
@@ -91,8 +93,9 @@ BOOST_AUTO_TEST_CASE(construction_from_three_mesh_types) {
   BOOST_TEST(t1.number_of_faces() == sm.number_of_faces());
   for (auto e : t1.mesh().edges()) {
     auto h = t1.mesh().halfedge(e);
-    const double d = std::sqrt(CGAL::squared_distance(sm.point(Mesh::Vertex_index(t1.mesh().source(h))),
-                                                      sm.point(Mesh::Vertex_index(t1.mesh().target(h)))));
+    const double d =
+        std::sqrt(CGAL::squared_distance(sm.point(Mesh::Vertex_index(t1.mesh().source(h))),
+                                         sm.point(Mesh::Vertex_index(t1.mesh().target(h)))));
     BOOST_TEST(t1.length(e) == d);
   }
   BOOST_TEST(std::abs(t1.total_area() - mesh_area(sm)) <= 1e-12 * mesh_area(sm));
@@ -109,9 +112,12 @@ BOOST_AUTO_TEST_CASE(construction_from_three_mesh_types) {
   BOOST_TEST(t3.number_of_edges() == t1.number_of_edges());
   // same vertex order => same lengths sum (lengths from exact points round once)
   double s1 = 0, s2 = 0, s3 = 0;
-  for (auto e : t1.mesh().edges()) s1 += t1.length(e);
-  for (auto e : t2.mesh().edges()) s2 += t2.length(e);
-  for (auto e : t3.mesh().edges()) s3 += t3.length(e);
+  for (auto e : t1.mesh().edges())
+    s1 += t1.length(e);
+  for (auto e : t2.mesh().edges())
+    s2 += t2.length(e);
+  for (auto e : t3.mesh().edges())
+    s3 += t3.length(e);
   BOOST_TEST(std::abs(s1 - s2) <= 1e-12 * s1);
   BOOST_TEST(std::abs(s1 - s3) <= 1e-12 * s1);
   BOOST_TEST(std::abs(t2.total_area() - t1.total_area()) <= 1e-12 * t1.total_area());
@@ -146,9 +152,11 @@ BOOST_AUTO_TEST_CASE(flip_and_flip_back_restore_everything) {
       const auto h = tr.mesh().halfedge(te);
       const auto i = tr.mesh().source(h), j = tr.mesh().target(h);
       const double len = tr.length(te);
-      const double a_before = tr.area(tr.mesh().face(h)) + tr.area(tr.mesh().face(tr.mesh().opposite(h)));
+      const double a_before =
+          tr.area(tr.mesh().face(h)) + tr.area(tr.mesh().face(tr.mesh().opposite(h)));
       tr.flip(te);
-      const double a_after = tr.area(tr.mesh().face(h)) + tr.area(tr.mesh().face(tr.mesh().opposite(h)));
+      const double a_after =
+          tr.area(tr.mesh().face(h)) + tr.area(tr.mesh().face(tr.mesh().opposite(h)));
       BOOST_TEST(std::abs(a_after - a_before) <= 1e-12 * area0);
       if (tr.check_flip(te) != IP::Flip_status::OK) {
         // the same quad, but its angle at k or l was within rounding of pi
@@ -175,14 +183,17 @@ BOOST_AUTO_TEST_CASE(flip_and_flip_back_restore_everything) {
       // the CAD part has triangles of aspect ratio ~2e4: there the evaluation
       // itself loses digits, and only a relative bound is meaningful
       const bool ill_conditioned = inherent > 100 * ulp(len) || name == "cgal_alstom_test4_cc0";
-      if (ill_conditioned) BOOST_TEST(err <= 1e-9 * len);
-      else BOOST_TEST(ulps <= 4.0, name << ": flip back changed the length by " << err / ulp(len)
-                                   << " ulps (inherent: " << inherent / ulp(len) << ")");
+      if (ill_conditioned)
+        BOOST_TEST(err <= 1e-9 * len);
+      else
+        BOOST_TEST(ulps <= 4.0, name << ": flip back changed the length by " << err / ulp(len)
+                                     << " ulps (inherent: " << inherent / ulp(len) << ")");
       ++flipped;
     }
     BOOST_TEST(flipped > 0u);
     BOOST_TEST(not_back <= flipped / 100, name << ": " << not_back << " flips could not be undone");
-    BOOST_TEST_MESSAGE(name << ": " << flipped << " flip/flip-back pairs, max error beyond conditioning " << max_ulps
+    BOOST_TEST_MESSAGE(name << ": " << flipped
+                            << " flip/flip-back pairs, max error beyond conditioning " << max_ulps
                             << " ulps, " << not_back << " not undoable, " << needles
                             << " skipped (would create a needle)");
     BOOST_TEST(obs.before == int(2 * flipped + not_back));
@@ -218,8 +229,8 @@ BOOST_AUTO_TEST_CASE(random_flip_sequences_keep_the_triangulation_simple) {
     BOOST_TEST(done > 100u);
     BOOST_TEST_MESSAGE(name << ": " << done << " random flips; refused boundary " << refused[1]
                             << ", not convex " << refused[2] << ", edge exists " << refused[4]
-                            << ", degree " << refused[5] << ", degenerate " << refused[6] << "; skipped " << needles
-                            << " that would create a needle");
+                            << ", degree " << refused[5] << ", degenerate " << refused[6]
+                            << "; skipped " << needles << " that would create a needle");
     check_simple_planar(tr);
     BOOST_TEST(std::abs(tr.total_area() - area0) <= 1e-10 * area0);
   }
@@ -426,7 +437,8 @@ BOOST_AUTO_TEST_CASE(non_Delaunay_scan_matches_the_predicate) {
 }
 
 BOOST_AUTO_TEST_CASE(planar_delaunay_on_repository_meshes) {
-  for (const std::string& name : kRepoMeshes) check_delaunay_result(load<Mesh>(repo_mesh(name)), name);
+  for (const std::string& name : kRepoMeshes)
+    check_delaunay_result(load<Mesh>(repo_mesh(name)), name);
 }
 
 // Full sweep over the shared corpus (meshes under 5k faces); skipped in the
@@ -445,3 +457,60 @@ BOOST_AUTO_TEST_CASE(planar_delaunay_corpus_sweep, *boost::unit_test::disabled()
   }
   BOOST_TEST(tested > 10u);
 }
+
+// The defined answers at the limits of double (see flipped_length()): a
+// flipped diagonal above the largest double is +inf and refused as a
+// degenerate result; a huge but representable one is finite and accepted.
+BOOST_AUTO_TEST_CASE(flipped_length_at_the_limits_of_double) {
+  Tr::Diamond d{};
+  d.l_ij = 1e300; // the short diagonal of a rhombus of side 1.5e308
+  d.l_jk = d.l_ki = d.l_il = d.l_lj = 1.5e308;
+  BOOST_TEST_REQUIRE(IP::is_strictly_convex_diamond(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj));
+  const double n = Tr::flipped_length(d); // about 3e308
+  BOOST_TEST(std::isinf(n));
+  BOOST_TEST(!Tr::flipped_triangles_are_valid(d, n));
+  d.l_jk = d.l_ki = d.l_il = d.l_lj = 1e300; // a square of side 1e300
+  d.l_ij = std::sqrt(2.0) * 1e300;
+  const double m = Tr::flipped_length(d);
+  BOOST_TEST(std::isfinite(m));
+  BOOST_TEST(std::abs(m / (std::sqrt(2.0) * 1e300) - 1) < 1e-15);
+  BOOST_TEST(Tr::flipped_triangles_are_valid(d, m));
+}
+
+#if defined(__SSE2__)
+// With flush-to-zero and denormals-are-zero set by the caller, the entry
+// points still see subnormal lengths as positive (the guard of
+// internal/float_environment.h), and the caller's setting comes back.
+BOOST_AUTO_TEST_CASE(entry_points_see_subnormals_under_ftz_daz) {
+  typedef IP::internal::Default_subnormals_guard Guard;
+  const unsigned saved = _mm_getcsr();
+  volatile double tiny = std::numeric_limits<double>::denorm_min() * 3; // (before FTZ)
+  _mm_setcsr(saved | Guard::flush_to_zero | Guard::denormals_are_zero);
+  const bool positive_under_daz = tiny > 0;
+  BOOST_TEST(!positive_under_daz); // DAZ: the subnormal compares as 0
+  {
+    const Guard guard;
+    const double t = tiny;
+    const bool positive = t > 0;
+    BOOST_TEST(positive);
+    BOOST_TEST(IP::is_valid_triangle(t, t, t));
+  }
+  BOOST_TEST((_mm_getcsr() & (Guard::flush_to_zero | Guard::denormals_are_zero)) ==
+             (Guard::flush_to_zero | Guard::denormals_are_zero));
+  // a smoke test of a guarded construction under the caller's FTZ/DAZ (this mesh has
+  // no subnormal length): the same lengths
+  const Mesh m = load(repo_mesh("optcuts_cat"));
+  const Tr plain_tr = [&] {
+    _mm_setcsr(saved);
+    return Tr(m);
+  }();
+  _mm_setcsr(saved | Guard::flush_to_zero | Guard::denormals_are_zero);
+  const Tr ftz_tr(m);
+  _mm_setcsr(saved);
+  BOOST_TEST_REQUIRE(ftz_tr.is_valid());
+  bool same = true;
+  for (auto e : plain_tr.mesh().edges())
+    same = same && plain_tr.length(e) == ftz_tr.length(e);
+  BOOST_TEST(same);
+}
+#endif

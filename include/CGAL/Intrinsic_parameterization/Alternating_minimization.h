@@ -38,19 +38,19 @@ enum class Initial_triangulation {
 
 /// What a position step reports back to the alternation.
 struct Position_step_result {
-  bool ok = true;          ///< false: the optimizer failed, `message` says why
+  bool ok = true; ///< false: the optimizer failed, `message` says why
   std::string message;
-  double energy = 0;       ///< raw energy (sum of area × density) after the step
+  double energy = 0; ///< raw energy (sum of area × density) after the step
   std::size_t iterations = 0;
-  bool converged = true;   ///< false when stopped by an iteration budget or cap
-  bool hit_cap = false;    ///< stopped by the optimizer's own iteration cap
+  bool converged = true; ///< false when stopped by an iteration budget or cap
+  bool hit_cap = false;  ///< stopped by the optimizer's own iteration cap
 };
 
 /// Options of `alternating_minimization()`.
 struct Alternation_options {
-  bool flips = true;                         ///< false: positions only (the baseline)
+  bool flips = true; ///< false: positions only (the baseline)
   Initial_triangulation initial = Initial_triangulation::Input;
-  Flip_pass_options flip;                    ///< order, seed, tau of each flip pass
+  Flip_pass_options flip; ///< order, seed, tau of each flip pass
   /// 0: optimize positions to convergence before each flip pass (Algorithm 1).
   /// K > 0: flip every K inner iterations of an iterative optimizer, from
   /// the first one on, until a converged position step is followed by a
@@ -152,9 +152,8 @@ inline double default_min_relative_flip_gain(Optimizer_kind kind) {
 
 /// `options.flip_every`, with `automatic_flip_every` resolved for `kind`.
 inline std::size_t resolved_flip_every(const Alternation_options& options, Optimizer_kind kind) {
-  return options.flip_every == Alternation_options::automatic_flip_every
-             ? default_flip_every(kind)
-             : options.flip_every;
+  return options.flip_every == Alternation_options::automatic_flip_every ? default_flip_every(kind)
+                                                                         : options.flip_every;
 }
 /// `options.first_flip_decrease`, with `automatic_first_flip_decrease`
 /// (any negative value) resolved for `kind`.
@@ -192,8 +191,7 @@ inline std::string alternation_options_error(const Alternation_options& o) {
 }
 
 /// `options.max_outer`, with 0 resolved for the flip schedule `flip_every`.
-inline std::size_t resolved_max_outer(const Alternation_options& options,
-                                      std::size_t flip_every) {
+inline std::size_t resolved_max_outer(const Alternation_options& options, std::size_t flip_every) {
   if (options.max_outer > 0) return options.max_outer;
   return flip_every > 0 ? 100 + 1000 / flip_every : 100;
 }
@@ -207,7 +205,7 @@ struct Outer_iteration_record {
   double energy_after_flips = 0;     ///< raw energy
   std::size_t position_iterations = 0;
   bool positions_converged = true;
-  Flip_pass_statistics flip_pass;    ///< flips made and rejected, by reason
+  Flip_pass_statistics flip_pass; ///< flips made and rejected, by reason
   double seconds_positions = 0;
   double seconds_flips = 0;
 };
@@ -219,7 +217,7 @@ struct Alternation_result {
   Delaunay_flip_statistics initial_delaunay; ///< when starting from the Delaunay triangulation
   double seconds_initial_delaunay = 0;
   std::vector<Outer_iteration_record> iterations;
-  double energy = 0;          ///< final raw energy
+  double energy = 0; ///< final raw energy
   std::size_t total_flips = 0;
   bool hit_max_outer = false;
   bool stopped_by_outer_tolerance = false; ///< see `Alternation_options::relative_outer_tolerance`
@@ -245,8 +243,8 @@ struct Alternation_result {
 /// triangulation.
 template <class GeomTraits, class Energy, class PositionStep>
 Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>& tr,
-                                            std::vector<Eigen::Vector2d>& uv,
-                                            const Energy& energy, PositionStep&& position_step,
+                                            std::vector<Eigen::Vector2d>& uv, const Energy& energy,
+                                            PositionStep&& position_step,
                                             const Alternation_options& options = {}) {
   typedef std::chrono::steady_clock Clock;
   auto seconds_since = [](Clock::time_point t) {

@@ -20,6 +20,8 @@
 #include <CGAL/Intrinsic_parameterization/Normal_coordinates.h>
 #include <CGAL/Intrinsic_parameterization/internal/Common_subdivision_builder.h>
 
+#include <CGAL/Intrinsic_parameterization/internal/float_environment.h>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/properties.h>
@@ -71,7 +73,7 @@ struct Common_subdivision_statistics {
   /// faces whose three 3D points are collinear in floating point (possible only
   /// where crossings lie within rounding of each other; expected 0)
   std::size_t zero_area_faces = 0;
-  double seconds = 0;          ///< whole extraction
+  double seconds = 0; ///< whole extraction
   /// checking the input mesh and UVs against the triangulation, allocating
   /// the result and writing the input vertices into it
   double seconds_input = 0;
@@ -227,6 +229,7 @@ Common_subdivision make_common_subdivision(const TriangleMesh& tm, VertexPointMa
                                            const Intrinsic_triangulation<GeomTraits>& tr,
                                            const Normal_coordinates<GeomTraits>& nc,
                                            const UVs& uv) {
+  const internal::Default_subnormals_guard ieee_subnormals; // (internal/float_environment.h)
   Common_subdivision out;
   internal::Common_subdivision_builder<GeomTraits, TriangleMesh, VertexPointMap, UVs,
                                        Common_subdivision>

@@ -14,6 +14,7 @@
 #define CGAL_INTRINSIC_PARAMETERIZATION_INTRINSIC_TRIANGULATION_H
 
 #include <CGAL/Intrinsic_parameterization/internal/triangle_geometry.h>
+#include <CGAL/Intrinsic_parameterization/internal/float_environment.h>
 #include <CGAL/Intrinsic_parameterization/predicates.h>
 
 #include <CGAL/Cartesian_converter.h>
@@ -57,7 +58,8 @@ enum class Flip_status {
 /// A message for each `Flip_status`, in enum order.
 inline const char* flip_status_message(Flip_status s) {
   static const char* const msg[] = {
-      "flip is admissible", "edge is on the boundary",
+      "flip is admissible",
+      "edge is on the boundary",
       "intrinsic diamond is not strictly convex",
       "both opposite vertices are the same vertex",
       "the flipped edge already exists (triangulation would not stay simple)",
@@ -87,7 +89,7 @@ inline std::ostream& operator<<(std::ostream& os, Flip_status s) {
 /// \tparam GeomTraits a CGAL kernel for the stored points, `CGAL::Epick` by default.
 template <class GeomTraits = CGAL::Exact_predicates_inexact_constructions_kernel>
 class Intrinsic_triangulation {
-public:
+ public:
   typedef GeomTraits Geom_traits;
   typedef typename GeomTraits::Point_3 Point_3;
   typedef CGAL::Surface_mesh<Point_3> Triangle_mesh;
@@ -203,7 +205,8 @@ public:
   }
   double total_area() const {
     double a = 0;
-    for (face_descriptor f : m_mesh.faces()) a += area(f);
+    for (face_descriptor f : m_mesh.faces())
+      a += area(f);
     return a;
   }
 
@@ -363,7 +366,22 @@ public:
     return pa == pb && m_mesh.source(m_mesh.opposite(m_mesh.next(a))) == v;
   }
 
-  /// Length the edge would have after a flip (precondition: strictly convex diamond).
+  /// Length the edge would have after a flip (precondition: strictly convex
+  /// diamond), the other diagonal of the unfolded diamond, computed in long
+  /// double and rounded once. Defined answers at the limits of `double`:
+  /// a diagonal above the largest double is +inf, and a non-finite length
+  /// never enters the triangulation: `flipped_triangles_are_valid()` and so
+  /// `check_flip()` refuse it (`Flip_status::DEGENERATE_RESULT`). After an
+  /// accepted flip the two new triangles satisfy the strict triangle
+  /// inequality exactly with the stored (rounded) length; the new diamond is
+  /// strictly convex, and its edge Delaunay when the old one was not, in
+  /// exact arithmetic on the unrounded length, but the exact tests on the
+  /// stored length may disagree for diamonds within rounding of degeneracy
+  /// or cocircularity. Callers re-test rather than assume (the flip pass
+  /// re-evaluates every candidate; the Delaunay flipping counts such
+  /// "rounding ties" and caps its flips). Subnormal lengths are valid
+  /// lengths: the entry points run with flush-to-zero and
+  /// denormals-are-zero off (internal/float_environment.h).
   static double flipped_length(const Diamond& d) {
     return internal::flipped_diagonal_length(d.l_ij, d.l_jk, d.l_ki, d.l_il, d.l_lj);
   }
@@ -397,7 +415,8 @@ public:
   /// and gives it the length `new_length` computed by the caller.
   halfedge_descriptor flip(const Diamond& d, double new_length) {
     CGAL_precondition(check_flip(d) == Flip_status::OK);
-    for (Flip_observer* o : m_observers) o->before_flip(*this, d.h);
+    for (Flip_observer* o : m_observers)
+      o->before_flip(*this, d.h);
     const halfedge_descriptor o = m_mesh.opposite(d.h);
     for (halfedge_descriptor g :
          {d.h, m_mesh.next(d.h), m_mesh.prev(d.h), m_mesh.next(o), m_mesh.prev(o)})
@@ -408,7 +427,8 @@ public:
     --m_degree[d.j.idx()];
     ++m_degree[d.k.idx()];
     ++m_degree[d.l.idx()];
-    for (Flip_observer* o : m_observers) o->after_flip(*this, d.h);
+    for (Flip_observer* o : m_observers)
+      o->after_flip(*this, d.h);
     return d.h;
   }
 
@@ -439,7 +459,7 @@ public:
   /// Vertex with index `i` (vertex i <-> i-th input vertex).
   vertex_descriptor vertex(std::size_t i) const { return vertex_descriptor(i); }
 
-private:
+ private:
   Flip_status check_flip_impl(const Diamond& d, double& new_length, bool test_convexity) const {
     // The length (defined for any diamond) first: its arithmetic then runs
     // while the adjacency walk waits for memory, instead of after it.
@@ -474,6 +494,7 @@ private:
 
   template <class TriangleMesh, class VertexPointMap, class VertexIndexMap>
   void build(const TriangleMesh& tm, VertexPointMap vpm, VertexIndexMap vim) {
+    const internal::Default_subnormals_guard ieee_subnormals; // (internal/float_environment.h)
     typedef typename boost::property_traits<VertexPointMap>::value_type In_point;
     typedef typename CGAL::Kernel_traits<In_point>::Kernel In_kernel;
     typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor in_vertex;

@@ -20,6 +20,7 @@
 #include <CGAL/Intrinsic_parameterization/Normal_coordinates.h>
 #include <CGAL/Intrinsic_parameterization/energies/energy_traits.h>
 #include <CGAL/Intrinsic_parameterization/energies/triangle_energy.h>
+#include <CGAL/Intrinsic_parameterization/internal/float_environment.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_workspace.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/optimize_positions.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/uv_map.h>
@@ -479,6 +480,7 @@ Parameterization_result<GeomTraits>
 parameterize(Intrinsic_triangulation<GeomTraits>& tr, const DistortionEnergy& energy, UV_map uv,
              const Parameterization_options& options = Parameterization_options()) {
   check_energy_is_supported<DistortionEnergy>();
+  const internal::Default_subnormals_guard ieee_subnormals; // (internal/float_environment.h)
   Parameterization_result<GeomTraits> res;
   res.energy_name = DistortionEnergy::name();
   res.energy_divided_by_uv_area = DistortionEnergy::report_divided_by_uv_area;

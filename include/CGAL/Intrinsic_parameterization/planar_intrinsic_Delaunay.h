@@ -21,15 +21,16 @@ namespace Intrinsic_parameterization {
 
 /// What `make_planar_intrinsic_Delaunay()` did.
 struct Delaunay_flip_statistics {
-  std::size_t flips = 0;                ///< flips performed
-  std::size_t blocked = 0;              ///< non-Delaunay edges left because a flip would break simplicity
-  std::size_t blocked_edge_exists = 0;  ///< ... of which: the new edge already exists
-  std::size_t blocked_degree = 0;       ///< ... of which: an endpoint's degree would be too low
-  std::size_t rounding_ties = 0;        ///< non-Delaunay edges whose flipped edge would be non-Delaunay too:
-                                        ///< a cocircular quad whose rounded lengths make both diagonals
-                                        ///< fail the exact test; left unflipped (no endless flipping)
-  std::size_t candidates = 0;           ///< edges popped from the queue
-  bool hit_flip_limit = false;          ///< stopped by `max_flips` (not expected in practice)
+  std::size_t flips = 0;   ///< flips performed
+  std::size_t blocked = 0; ///< non-Delaunay edges left because a flip would break simplicity
+  std::size_t blocked_edge_exists = 0; ///< ... of which: the new edge already exists
+  std::size_t blocked_degree = 0;      ///< ... of which: an endpoint's degree would be too low
+  std::size_t rounding_ties =
+      0;                       ///< non-Delaunay edges whose flipped edge would be non-Delaunay too:
+                               ///< a cocircular quad whose rounded lengths make both diagonals
+                               ///< fail the exact test; left unflipped (no endless flipping)
+  std::size_t candidates = 0;  ///< edges popped from the queue
+  bool hit_flip_limit = false; ///< stopped by `max_flips` (not expected in practice)
 };
 
 /// Flips non-Delaunay interior edges of `tr` (FIFO queue of all edges; after a
