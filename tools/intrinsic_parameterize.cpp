@@ -87,6 +87,7 @@ struct Cli_options {
   int max_iterations = IP::Optimizer_options().max_iterations;
   double tolerance = IP::Optimizer_options().relative_energy_tolerance;
   bool allow_degenerate = false, strict = false, quiet = false;
+  bool mollify = true;              ///< --no-mollify turns intrinsic mollification off
   bool cut = true;                  ///< --cut auto (default) or none
   std::string seams_path;           ///< --seams FILE
   bool fit_unit_square = true;      ///< --uv-scale fit (default) or raw (atlas mode)
@@ -193,7 +194,13 @@ po::options_description visible_options() {
     ("uv-scale", po::value<std::string>()->value_name("fit|raw"),
      "atlas: fit (default) scales the packed layout into [0,1]^2, raw keeps the optimizers' "
      "scale (stats.json gives the factor, uv_obj_scale)")
-    ("allow-degenerate", "accept exactly degenerate input triangles (they contribute 0)")
+    ("no-mollify", "refuse zero-length edges and zero-area faces (ZERO_LENGTH_EDGE, "
+                   "DEGENERATE_FACE) instead of parameterizing them on the intrinsically "
+                   "mollified metric (default: every edge length + the smallest delta that "
+                   "gives every triangle a margin of 1e-6 x the mean edge length; delta is "
+                   "reported on stderr and in stats.json, energies are of that metric)")
+    ("allow-degenerate", "with --no-mollify: accept exactly degenerate input triangles (they "
+                         "contribute 0; no common subdivision through them)")
     ("strict", "do not repair the input (no triangulation of polygons, no dropping of "
                "isolated vertices)")
     ("quiet,q", "print nothing on success (errors still go to stderr)");
@@ -309,6 +316,7 @@ Cli_options parse_command_line(int argc, char** argv, bool& help) {
   if (!o.cut && !o.seams_path.empty())
     throw Usage_error{"--seams and --cut none exclude each other"};
   o.allow_degenerate = vm.count("allow-degenerate") > 0;
+  o.mollify = vm.count("no-mollify") == 0;
   o.strict = vm.count("strict") > 0;
   o.quiet = vm.count("quiet") > 0;
   return o;
@@ -347,6 +355,7 @@ IP::Parameterization_options make_options(const Cli_options& cli) {
   o.optimizer.relative_energy_tolerance = cli.tolerance;
   o.validation.allow_degenerate_faces = cli.allow_degenerate;
   o.validation.strict = cli.strict;
+  o.set_mollify(cli.mollify);
   o.validate_input = false; // validated once by the tool, timed separately
   o.set_common_subdivision(true).set_compare_baseline(cli.compare_baseline);
   return o;
@@ -412,10 +421,15 @@ void print_summary(const Cli_options& cli, const Result& res, const IP::IO::Expo
   for (std::size_t i = 0; i < rep.files.size(); ++i)
     os << (i ? "," : "") << rep.files[i];
   os << (rep.files.empty() ? "" : ",") << "stats.json}";
-  if (rep.triangulation_changed && !rep.uv_obj_is_common_subdivision)
+  if (rep.triangulation_changed && !rep.uv_obj_is_common_subdivision) {
     os << "; uv.obj is the input triangulation with the intrinsic UVs (energy "
-       << format_number(rep.uv_obj_energy.reported)
-       << "), not the common subdivision: intrinsic.obj holds the result";
+       << format_number(rep.uv_obj_energy.reported) << "), not the common subdivision";
+    // (intrinsic.obj is not written when a length cannot be stored: say so, not the opposite)
+    if (std::find(rep.files.begin(), rep.files.end(), "intrinsic.obj") != rep.files.end())
+      os << ": intrinsic.obj holds the result";
+    else
+      os << ", and no file holds the exact result";
+  }
   os << ".";
   std::cout << os.str() << std::endl;
 }
@@ -427,6 +441,13 @@ int run(Run_context& ctx) {
   Triangulation tr = ctx.input;
   const Result res = IP::parameterize(tr, Energy(), IP::UV_map(), opt);
   IP::IO::Run_information info = run_information(ctx);
+  if (res.mollified && res.mollification_delta > 0 && !cli.quiet)
+    std::cerr << "note: intrinsic mollification: added delta = "
+              << format_number(res.mollification_delta) << " to every edge length (margin "
+              << format_number(res.mollification_margin) << " = "
+              << format_number(opt.mollification_margin)
+              << " x the mean edge length); energies are of the mollified metric (--no-mollify "
+                 "refuses degenerate input instead)\n";
   const std::string stats_path = (std::filesystem::path(cli.output_dir) / "stats.json").string();
   std::string error;
   if (res.code == IP::Error_code::OPTIMIZER_FAILED || !res.triangulation) {
@@ -687,7 +708,7 @@ int main(int argc, char** argv) {
   try {
     const Clock::time_point start = Clock::now();
     IP::Validation_options vopt;
-    vopt.allow_degenerate_faces = cli.allow_degenerate;
+    vopt.allow_degenerate_faces = cli.allow_degenerate || cli.mollify; // mollify repairs them
     vopt.strict = cli.strict;
     // with --cut auto any orientable 2-manifold mesh is read; disks go on below
     IP::Validation_options read_options = vopt;
@@ -697,10 +718,28 @@ int main(int argc, char** argv) {
     auto t = Clock::now();
     IP::Validation_result vr = IP::read_disk_mesh(cli.mesh_path, mesh, read_options);
     const double t_load = seconds_since(t);
+    // what --no-mollify refuses is parameterized without it
+    // (the exact geometric tests: not a face that repeats a vertex, also DEGENERATE_FACE)
+    auto mollify_hint = [&cli](const IP::Validation_result& r) {
+      const bool repairable = r.code == IP::Validation_code::ZERO_LENGTH_EDGE ||
+                              (r.code == IP::Validation_code::DEGENERATE_FACE &&
+                               r.message.find("has zero area") != std::string::npos);
+      return std::string(repairable && !cli.mollify
+                             ? " (without --no-mollify it would be parameterized on the "
+                               "intrinsically mollified metric)"
+                             : "");
+    };
     if (!vr.ok()) {
-      print_input_error(cli.mesh_path, IP::validation_code_name(vr.code), vr.message);
+      print_input_error(cli.mesh_path, IP::validation_code_name(vr.code),
+                        vr.message + mollify_hint(vr));
       return EXIT_BAD_INPUT;
     }
+    if (cli.mollify && !cli.allow_degenerate)
+      for (std::string& n : vr.notices) { // (accepted because mollification repairs them)
+        const std::string from = "accepted (allow_degenerate_faces): ";
+        if (n.compare(0, from.size(), from) == 0)
+          n = "accepted for intrinsic mollification: " + n.substr(from.size());
+      }
     if (!cli.quiet) {
       for (const std::string& n : cli.ignored)
         std::cerr << "note: " << n << " has no effect with --no-flips\n";
@@ -718,7 +757,8 @@ int main(int argc, char** argv) {
                          [&](auto energy) { return run_atlas<decltype(energy)>(actx); });
     }
     if (!check.ok()) {
-      print_input_error(cli.mesh_path, IP::validation_code_name(check.code), check.message);
+      print_input_error(cli.mesh_path, IP::validation_code_name(check.code),
+                        check.message + mollify_hint(check));
       return EXIT_BAD_INPUT;
     }
 

@@ -6,7 +6,9 @@
 // IO::write_parameterization() writes uv.obj (+ uv.mtl, checker.png),
 // intrinsic.obj + intrinsic_lengths.txt and layout.svg; IO::stats_json() is
 // the tool's stats.json. uv.obj renders the flipped map exactly with
-// ordinary per-vertex UVs.
+// ordinary per-vertex UVs. Like the tool, zero-length edges and zero-area
+// faces are accepted and parameterized on the intrinsically mollified metric
+// (Parameterization_options::mollify; the library's default is off).
 //
 // Usage: textured_mesh_export [MESH [OUTPUT_DIR [ENERGY]]]
 //   (defaults: data/nefertiti.off, textured_mesh_export_output, symmetric-dirichlet;
@@ -37,9 +39,11 @@ typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
 template <class Energy>
 int parameterize_and_write(const std::string& path, Mesh& mesh,
                            const IP::Validation_result& validation, const std::string& dir) {
-  // 1. Algorithm 1 with the default options; the result keeps the common subdivision.
+  // 1. Algorithm 1 with the default options and mollification; the result
+  //    keeps the common subdivision.
   auto uv = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_2>("v:uv").first;
-  const auto result = IP::parameterize(mesh, Energy(), uv);
+  const auto result =
+      IP::parameterize(mesh, Energy(), uv, IP::Parameterization_options().set_mollify(true));
   if (result.code != IP::Error_code::OK && result.code != IP::Error_code::INVERTED_RESULT) {
     std::cerr << path << ": " << result.code << ": " << result.message << "\n";
     return EXIT_FAILURE;
@@ -78,7 +82,9 @@ int main(int argc, char** argv) {
   const std::string energy = argc > 3 ? argv[3] : "symmetric-dirichlet";
 
   Mesh mesh;
-  const IP::Validation_result v = IP::read_disk_mesh(path, mesh);
+  IP::Validation_options read_options; // degenerate faces: mollified below
+  read_options.allow_degenerate_faces = true;
+  const IP::Validation_result v = IP::read_disk_mesh(path, mesh, read_options);
   if (!v.ok()) {
     std::cerr << path << ": " << IP::validation_code_name(v.code) << ": " << v.message << "\n";
     return EXIT_FAILURE;

@@ -122,6 +122,9 @@ def test_bit_identical_to_cli(energy, args, tmp_path):
             if isinstance(want, dict):
                 want.pop("differs_from_input", None)
                 want.pop("strict", None)  # arrays are always read strictly
+                # the tool mollifies degenerate input by default, the library does not
+                want.pop("mollify", None)
+                want.pop("mollification_margin", None)
                 for k in [k for k in want if k.startswith("seconds") or k == "relative_time"]:
                     want.pop(k)
                 got = {k: v for k, v in stats[key].items() if k in want}

@@ -16,7 +16,12 @@ tool's arguments. Checks:
     or uv.obj is the common subdivision); V, F, the surface area and the
     inverted-triangle count agree with the evaluator; --no-flips runs made
     no flip; the baseline's relative energy is energy / baseline energy;
-    with --expect-no-worse the energy is not above the baseline's.
+    with --expect-no-worse the energy is not above the baseline's;
+  - uv.obj and intrinsic_lengths.txt hold no NaN or infinite number;
+  - a mollified run (stats.json "mollification" delta > 0, required with
+    --expect-mollified): its energies are of the mollified metric, which
+    uv_energy.py (the input geometry) does not measure, so the energy
+    comparisons are replaced by: energies finite, delta finite and positive.
 Prints what it checked; exits 0 when every check passed, 1 otherwise.
 """
 import argparse
@@ -63,6 +68,7 @@ def main():
     ap.add_argument("--output")
     ap.add_argument("--expect-stderr")
     ap.add_argument("--expect-no-worse", action="store_true")
+    ap.add_argument("--expect-mollified", action="store_true")
     ap.add_argument("args", nargs=argparse.REMAINDER)
     a = ap.parse_args()
     args = a.args[1:] if a.args and a.args[0] == "--" else a.args
@@ -110,6 +116,24 @@ def main():
         path = os.path.join(out, name)
         check(os.path.isfile(path) and os.path.getsize(path) > 0, name + " exists, non-empty")
 
+    for name in ["uv.obj", "intrinsic_lengths.txt"]:
+        path = os.path.join(out, name)
+        if name in files and os.path.isfile(path):
+            with open(path) as f:
+                bad = [w for line in f for w in line.split()
+                       if w.lower().lstrip("+-") in ("nan", "inf", "infinity")]
+            check(not bad, "%s holds no NaN or infinite number" % name)
+    moll = stats.get("mollification", {})
+    delta = moll.get("delta") or 0
+    mollified = delta > 0
+    if a.expect_mollified:
+        check(mollified and math.isfinite(delta), "mollified: delta %r > 0" % moll.get("delta"))
+    if mollified:
+        print("note: mollified (delta %r): energies are of the mollified metric; uv_energy.py "
+              "measures the input geometry, energy comparisons skipped" % delta)
+        for k in ["energy", "raw_energy", "uv_obj_energy"]:
+            check(stats.get(k) is not None and math.isfinite(stats[k]), k + " is finite")
+
     ev_run = subprocess.run(["/usr/bin/python3" if os.path.exists("/usr/bin/python3")
                              else sys.executable, a.evaluator, os.path.join(out, "uv.obj")],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE,
@@ -122,10 +146,16 @@ def main():
     if not check(key is not None, "known energy name %r" % stats.get("energy_name")):
         return finish()
     e_file = ev.get(key)
-    check(close(stats.get("uv_obj_energy"), e_file),
-          "uv_obj_energy %r == uv_energy.py %s %r (1e-9 rel)" % (stats.get("uv_obj_energy"),
-                                                                 key, e_file))
-    if stats.get("uv_obj_exact"):
+    if not mollified:
+        check(close(stats.get("uv_obj_energy"), e_file),
+              "uv_obj_energy %r == uv_energy.py %s %r (1e-9 rel)"
+              % (stats.get("uv_obj_energy"), key, e_file))
+    if stats.get("uv_obj_exact") and mollified:
+        inv = stats.get("inverted_triangles", -1) + stats.get("degenerate_uv_triangles", 0)
+        check(inv == ev["inverted"] + ev["degenerate_uv"],
+              "inverted+degenerate UV triangles %d == evaluator's %d"
+              % (inv, ev["inverted"] + ev["degenerate_uv"]))
+    elif stats.get("uv_obj_exact"):
         check(close(stats.get("energy"), e_file),
               "energy %r == uv_energy.py %s %r (1e-9 rel)" % (stats.get("energy"), key, e_file))
         inv = stats.get("inverted_triangles", -1) + stats.get("degenerate_uv_triangles", 0)

@@ -110,8 +110,6 @@ foreach(case
     "nonzero_genus.off;NONZERO_GENUS"
     "disk_and_torus.off;MULTIPLE_COMPONENTS"
     "no_boundary.off;NO_BOUNDARY"
-    "degenerate_face.off;DEGENERATE_FACE: face 2"
-    "zero_length_edge.off;ZERO_LENGTH_EDGE: edge \\(2,4\\)"
     "non_finite_coordinate.ply;NON_FINITE_COORDINATE: vertex 3"
     "invalid_face_index.obj;INVALID_FACE_INDEX: face 1"
     "empty_file.obj;EMPTY_MESH"
@@ -139,9 +137,34 @@ ip_cli_expect(usage_bad_cut EXPECT 2 STDERR "--cut expects 'auto' or 'none'"
               ARGS ${_ip_cli_mesh} --output @OUT@ --cut sometimes)
 ip_cli_expect(bad_missing_file EXPECT 1 STDERR "cannot open" NO_OUTPUT
               ARGS ${_ip_cli_bad}/does_not_exist.off --output @OUT@)
-# degenerate input accepted on request
+# degenerate input (zero-length edge, zero-area face) is parameterized on
+# the intrinsically mollified metric by default; --no-mollify refuses it as
+# before, naming the element, and writes nothing
+foreach(case
+    "degenerate_face.off;DEGENERATE_FACE: face 2 .*without --no-mollify"
+    "zero_length_edge.off;ZERO_LENGTH_EDGE: edge \\(2,4\\) .*without --no-mollify")
+  list(GET case 0 file)
+  list(GET case 1 regex)
+  get_filename_component(stem ${file} NAME_WE)
+  ip_cli_expect(bad_${stem}_no_mollify EXPECT 1 STDERR "${regex}" NO_OUTPUT
+                ARGS ${_ip_cli_bad}/${file} --no-mollify --cut none --output @OUT@)
+  ip_cli_expect(mollified_${stem} EXPECT 0 STDERR "intrinsic mollification: added delta"
+                FILES uv.obj stats.json layout.svg
+                ARGS ${_ip_cli_bad}/${file} --cut none --output @OUT@)
+endforeach()
+set(_ip_cli_degenerate ${CMAKE_CURRENT_LIST_DIR}/data/degenerate)
+ip_cli_expect(degenerate_no_mollify_collinear EXPECT 1
+              STDERR "DEGENERATE_FACE: face 12 \\(vertices 7 8 14\\) has zero area" NO_OUTPUT
+              ARGS ${_ip_cli_degenerate}/collinear_face_grid.off --no-mollify --output @OUT@)
+ip_cli_expect(degenerate_no_mollify_zero_length EXPECT 1
+              STDERR "ZERO_LENGTH_EDGE: edge \\(14,15\\)" NO_OUTPUT
+              ARGS ${_ip_cli_degenerate}/zero_length_edge_grid.off --no-mollify --output @OUT@)
+# degenerate input accepted on request without mollification: runs, but no
+# common subdivision through the zero-area face (and the summary must not
+# claim that intrinsic.obj, which cannot store a zero length, holds the result)
 ip_cli_expect(allow_degenerate EXPECT 0 FILES uv.obj stats.json layout.svg
-              ARGS ${_ip_cli_bad}/degenerate_face.off --allow-degenerate --quiet --output @OUT@)
+              ARGS ${_ip_cli_bad}/degenerate_face.off --no-mollify --allow-degenerate --quiet
+                   --output @OUT@)
 
 # ---------------------------------------------------------------- the same files from the API
 # The example textured_mesh_export (public API only) writes what the tool
@@ -187,13 +210,16 @@ if(NOT _ip_cli_have_numpy OR NOT EXISTS ${_ip_cli_uv_energy})
   return()
 endif()
 
-# ip_cli_check(NAME [NO_WORSE] ARGS a...): the tool on ARGS + --output DIR
+# ip_cli_check(NAME [NO_WORSE] [MOLLIFIED] ARGS a...): the tool on ARGS + --output DIR
 # must succeed and its outputs must pass check_cli_output.py.
 function(ip_cli_check name)
-  cmake_parse_arguments(A "NO_WORSE" "" "ARGS" ${ARGN})
+  cmake_parse_arguments(A "NO_WORSE;MOLLIFIED" "" "ARGS" ${ARGN})
   set(extra)
   if(A_NO_WORSE)
     set(extra --expect-no-worse)
+  endif()
+  if(A_MOLLIFIED)
+    list(APPEND extra --expect-mollified)
   endif()
   add_test(NAME cli_check_${name}
            COMMAND ${_ip_cli_python} ${CMAKE_CURRENT_LIST_DIR}/check_cli_output.py
@@ -231,6 +257,16 @@ ip_cli_check(symmetric-dirichlet_first_flip_decrease NO_WORSE
                   --quiet)
 ip_cli_check(harmonic_init_input NO_WORSE
              ARGS ${_ip_cli_mesh} --energy harmonic --init input --compare-baseline --quiet)
+# mollified degenerate and needle meshes, every energy with flips: status ok,
+# strict JSON, no NaN in uv.obj / intrinsic_lengths.txt, the subdivision's 3D
+# area equal to the input area, inverted counts as the evaluator's
+foreach(energy harmonic conformal symmetric-dirichlet arap)
+  foreach(stem zero_length_edge_grid collinear_face_grid needle_grid)
+    ip_cli_check(mollified_${stem}_${energy} MOLLIFIED
+                 ARGS ${CMAKE_CURRENT_LIST_DIR}/data/degenerate/${stem}.off --energy ${energy}
+                      --quiet)
+  endforeach()
+endforeach()
 ip_cli_check(arap_init_delaunay
              ARGS ${_ip_cli_mesh} --energy arap --init delaunay --max-iterations 200
                   --tolerance 1e-8 --quiet)

@@ -249,7 +249,8 @@ Atlas_result<Point_3> parameterize_atlas(const CGAL::Surface_mesh<Point_3>& tm,
 
   // every chart must be a disk
   Validation_options disk;
-  disk.allow_degenerate_faces = options.parameterization.validation.allow_degenerate_faces;
+  disk.allow_degenerate_faces =
+      options.parameterization.effective_validation().allow_degenerate_faces;
   for (std::size_t c = 0; c < charts.size(); ++c) {
     const Validation_result v = validate_disk_triangle_mesh(charts[c].mesh, disk);
     if (!v.ok()) {

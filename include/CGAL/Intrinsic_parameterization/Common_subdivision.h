@@ -214,7 +214,9 @@ class Common_subdivision {
 /// V + Σ_e max(n_e, 0) vertices.
 ///
 /// Failures are reported by `Common_subdivision::error()`, never by NaN:
-/// input faces of zero area (collinear or coinciding corners), intrinsic
+/// input faces of zero area (collinear or coinciding corners; accepted when
+/// `tr.is_mollified()`, see `Intrinsic_triangulation::mollify()`: their
+/// pieces then have zero 3D area), intrinsic
 /// triangles violating the triangle inequality among those crossed by input
 /// edges (the only ones laid out: an uncrossed intrinsic triangle is an input
 /// face and is output as such), a mesh that is not the one the triangulation

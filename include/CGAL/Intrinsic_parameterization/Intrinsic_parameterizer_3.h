@@ -291,7 +291,8 @@ class Intrinsic_parameterizer_3 {
                       "through a CGAL::Face_filtered_graph)");
 
     if (m_options.validate_input) {
-      const Validation_result v = validate_disk_triangle_mesh(mesh, m_options.validation);
+      const Validation_result v =
+          validate_disk_triangle_mesh(mesh, m_options.effective_validation());
       if (!v.ok())
         return fail(internal::to_parameterizer_error(v.code),
                     std::string(validation_code_name(v.code)) + ": " + v.message);

@@ -149,6 +149,9 @@ public:
     m_components = other.m_components;
     m_border_edges = other.m_border_edges;
     m_error = other.m_error;
+    m_mollified = other.m_mollified;
+    m_mollification_delta = other.m_mollification_delta;
+    m_mollification_margin = other.m_mollification_margin;
     m_observers.clear(); // observers belong to one object
     return *this;
   }
@@ -236,6 +239,82 @@ public:
     }
     return true;
   }
+
+  /// The default relative margin of `mollify()`: Sharp & Crane's 1e-6 of the
+  /// mean edge length.
+  static constexpr double default_mollification_margin = 1e-6;
+
+  /// Intrinsic mollification (N. Sharp, K. Crane, "A Laplacian for
+  /// nonmanifold triangle meshes", SGP 2020, Sec. 4.5): adds the smallest
+  /// δ ≥ 0 to every edge length such that every face satisfies the triangle
+  /// inequality with margin ε, l_ij + l_jk − l_ki ≥ ε at every corner, with
+  /// ε = `relative_margin` × the mean edge length; δ = max(0, max over
+  /// corners of ε − l_ij − l_jk + l_ki). Zero-length edges and zero-area
+  /// faces of the input then become small valid triangles, and every energy,
+  /// flip and the common subdivision run on the result; faces that already
+  /// had the margin change by δ relative to their size (δ = 0 when all do:
+  /// nothing changes). When rounding of l + δ would still leave a triangle
+  /// without a strict triangle inequality (lengths spanning more than ~1e9),
+  /// δ is doubled until none does. Call it before any flip: the lengths of
+  /// flipped edges are not re-derived. Returns δ; on a triangulation whose
+  /// edges all have zero length (nothing to measure the margin against) or
+  /// with a non-finite or non-positive `relative_margin`, `is_valid()`
+  /// becomes false and `error()` says why. Calling it again does nothing.
+  double mollify(double relative_margin = default_mollification_margin) {
+    if (!is_valid() || m_mollified) return m_mollification_delta;
+    if (!(relative_margin > 0) || !std::isfinite(relative_margin)) {
+      m_error = "mollification margin must be a finite number > 0, got " +
+                std::to_string(relative_margin);
+      return 0.0;
+    }
+    double sum = 0;
+    for (edge_descriptor e : m_mesh.edges())
+      sum += m_length[e];
+    const double mean = m_mesh.number_of_edges() ? sum / double(m_mesh.number_of_edges()) : 0.0;
+    if (!(mean > 0) || !std::isfinite(mean)) {
+      m_error = "cannot mollify: the mean edge length is " + std::to_string(mean) +
+                " (every edge has zero length)";
+      return 0.0;
+    }
+    const double eps = relative_margin * mean;
+    double delta = 0;
+    for (face_descriptor f : m_mesh.faces()) {
+      const std::array<double, 3> L = face_lengths(m_mesh.halfedge(f));
+      for (int c = 0; c < 3; ++c)
+        // (the excess first: exactly 0 for a zero-length edge, so that δ = ε)
+        delta = (std::max)(delta, eps - (L[c] + L[(c + 1) % 3] - L[(c + 2) % 3]));
+    }
+    m_mollified = true;
+    m_mollification_margin = eps;
+    if (delta > 0) {
+      std::vector<double> original(m_mesh.number_of_edges());
+      for (edge_descriptor e : m_mesh.edges())
+        original[e.idx()] = m_length[e];
+      for (int attempt = 0; attempt < 64; ++attempt) {
+        for (edge_descriptor e : m_mesh.edges())
+          m_length[e] = original[e.idx()] + delta;
+        if (has_valid_triangles()) break;
+        delta *= 2;
+      }
+      face_descriptor bad;
+      if (!has_valid_triangles(&bad)) {
+        m_error = "mollification failed: face " + std::to_string(bad.idx()) +
+                  " violates the triangle inequality after adding " + std::to_string(delta) +
+                  " to every edge";
+        return delta;
+      }
+      m_delaunay.assign(m_mesh.number_of_edges(), unknown_sign);
+      m_all_faces_valid = 1;
+    }
+    m_mollification_delta = delta;
+    return delta;
+  }
+  /// Whether `mollify()` ran on this triangulation (or the one it was copied from).
+  bool is_mollified() const { return m_mollified; }
+  /// The δ added to every edge by `mollify()` (0 if none or not mollified).
+  double mollification_delta() const { return m_mollification_delta; }
+  /// The absolute margin ε of `mollify()` (0 if not mollified).
+  double mollification_margin() const { return m_mollification_margin; }
 
   /// The diamond of an interior edge (precondition: `!is_border(e)`).
   Diamond diamond(edge_descriptor e) const {
@@ -593,6 +672,8 @@ private:
   std::size_t m_components = 0;
   static constexpr std::size_t not_counted = static_cast<std::size_t>(-1);
   std::size_t m_border_edges = not_counted; // counted by build()
+  bool m_mollified = false;
+  double m_mollification_delta = 0, m_mollification_margin = 0;
   std::string m_error;
   std::vector<Flip_observer*> m_observers;
 };

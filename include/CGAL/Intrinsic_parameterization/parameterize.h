@@ -96,6 +96,36 @@ struct Parameterization_options {
   /// process pays the page faults of touching its memory, which would bias
   /// the time ratio.
   bool compare_baseline = false;
+  /// Intrinsic mollification of degenerate input (off by default): before
+  /// anything runs, `Intrinsic_triangulation::mollify(mollification_margin)`
+  /// adds the smallest δ to every edge length that gives every face a strict
+  /// triangle inequality with margin `mollification_margin` × the mean edge
+  /// length, so that meshes with zero-length edges or zero-area faces are
+  /// parameterized instead of refused (the validation then accepts them, as
+  /// with `Validation_options::allow_degenerate_faces`). Every energy of the
+  /// result is measured on the mollified metric; δ is in
+  /// `Parameterization_result::mollification_delta` (0 for a mesh whose faces
+  /// all have the margin: nothing changes). The common subdivision's 3D
+  /// points still lie on the input faces.
+  bool mollify = false;
+  /// The relative margin of `mollify` (Sharp & Crane's 1e-6; in (0, 1)).
+  double mollification_margin = 1e-6;
+
+  Parameterization_options& set_mollify(bool b) {
+    mollify = b;
+    return *this;
+  }
+  Parameterization_options& set_mollification_margin(double m) {
+    mollification_margin = m;
+    return *this;
+  }
+  /// The validation options as `parameterize()` applies them: with
+  /// `mollify`, degenerate faces are accepted (mollification repairs them).
+  Validation_options effective_validation() const {
+    Validation_options v = validation;
+    if (mollify) v.allow_degenerate_faces = true;
+    return v;
+  }
 
   Parameterization_options& set_flips(bool b) {
     alternation.flips = b;
@@ -173,6 +203,11 @@ struct Parameterization_result {
   double uv_area = 0;
   std::size_t inverted_triangles = 0; ///< exact orientation on the intrinsic triangles
   std::size_t degenerate_uv_triangles = 0;
+  /// With `Parameterization_options::mollify`: the δ added to every edge
+  /// length and the absolute margin ε (`Intrinsic_triangulation::mollify()`);
+  /// the energies above are those of the mollified metric.
+  bool mollified = false;
+  double mollification_delta = 0, mollification_margin = 0;
   Alternation_result alternation;      ///< per-outer-iteration records
   std::size_t position_iterations = 0; ///< summed over outer iterations
   /// Optimization only (positions, flips and their set-up; not the
@@ -236,7 +271,11 @@ struct Parameterization_result {
 /// before anything runs.
 inline std::string parameterization_options_error(const Parameterization_options& options) {
   const std::string a = alternation_options_error(options.alternation);
-  return a.empty() ? optimizer_options_error(options.optimizer) : a;
+  if (!a.empty()) return a;
+  if (options.mollify && !(options.mollification_margin > 0 && options.mollification_margin < 1))
+    return "mollification_margin must be in (0, 1), got " +
+           std::to_string(options.mollification_margin);
+  return optimizer_options_error(options.optimizer);
 }
 
 namespace internal {
@@ -488,6 +527,17 @@ parameterize(Intrinsic_triangulation<GeomTraits>& tr, const DistortionEnergy& en
     res.code = Error_code::INVALID_OPTION;
     return res;
   }
+  if (options.mollify) {
+    tr.mollify(options.mollification_margin); // (nothing if `tr` is mollified already)
+    if (!tr.is_valid()) {
+      res.code = Error_code::INVALID_INPUT;
+      res.message = tr.error();
+      return res;
+    }
+  }
+  res.mollified = tr.is_mollified();
+  res.mollification_delta = tr.mollification_delta();
+  res.mollification_margin = tr.mollification_margin();
   std::shared_ptr<const Intrinsic_triangulation<GeomTraits>> input;
   if (options.common_subdivision || options.compare_baseline)
     input = std::make_shared<const Intrinsic_triangulation<GeomTraits>>(tr);
@@ -553,7 +603,8 @@ parameterize(const TriangleMesh& tm, const DistortionEnergy& energy, VertexUVMap
   const std::string bad_option = parameterization_options_error(options);
   if (!bad_option.empty()) return refuse(Error_code::INVALID_OPTION, bad_option);
   if (options.validate_input) {
-    const Validation_result v = validate_disk_triangle_mesh(tm, vpm, options.validation);
+    const Validation_result v =
+        validate_disk_triangle_mesh(tm, vpm, options.effective_validation());
     if (!v.ok()) return refuse(Error_code::INVALID_INPUT, v.message);
   }
   Intrinsic_triangulation<Geom_traits> tr(tm, vpm, vim);

@@ -200,6 +200,8 @@ void write_chart_result(internal::Json_writer& j, const Result& r) {
   j.member("energy", r.energy);
   j.member("raw_energy", r.raw_energy);
   j.member("inverted_triangles", r.inverted_triangles);
+  // (Parameterization_options::mollify: the chart's energy is of its mollified metric)
+  j.member("mollification_delta", r.mollification_delta);
   j.member("flips", r.alternation.total_flips);
   j.member("outer_iterations", r.alternation.iterations.size());
   j.member("position_iterations", r.position_iterations);

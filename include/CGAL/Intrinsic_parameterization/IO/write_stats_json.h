@@ -159,6 +159,8 @@ void write_options(Json_writer& j, const Parameterization_result<GT>& res) {
   j.member("tolerance", opt.optimizer.relative_energy_tolerance);
   j.member("allow_degenerate", opt.validation.allow_degenerate_faces);
   j.member("strict", opt.validation.strict);
+  j.member("mollify", opt.mollify);
+  j.member("mollification_margin", opt.mollification_margin);
   j.end_object();
 }
 
@@ -251,6 +253,17 @@ std::string stats_json(const Parameterization_result<GT>& res, const Run_informa
   j.member("uv_area", res.uv_area);
   j.member("inverted_triangles", res.inverted_triangles);
   j.member("degenerate_uv_triangles", res.degenerate_uv_triangles);
+
+  // intrinsic mollification (Parameterization_options::mollify): with
+  // delta > 0 the energies above are those of the mollified metric
+  j.key("mollification").begin_object();
+  j.member("enabled", res.mollified);
+  j.member("delta", res.mollification_delta);
+  j.member("margin", res.mollification_margin);
+  j.member("energies_measured_on", res.mollification_delta > 0
+                                       ? "the mollified metric (every edge length + delta)"
+                                       : "the input metric");
+  j.end_object();
 
   j.key("iterations").begin_object();
   j.member("positions", res.position_iterations);

@@ -288,7 +288,12 @@ class Common_subdivision_builder {
       m_out_points[i] = p;
     }
     // faces: same order and corners as when the normal coordinates were made;
-    // zero-area faces are reported (no layout of them can place crossings)
+    // zero-area faces are reported (no layout of them can place crossings),
+    // unless the triangulation is mollified: the crossings are then placed
+    // by the valid mollified triangles, and a crossing's 3D point, on an
+    // input edge, still lies on the (zero-area) input face; the pieces of
+    // such a face have zero 3D area and are counted in zero_area_faces.
+    const bool mollified = m_tr.is_mollified();
     const std::size_t nf = m_nc.number_of_input_faces();
     const typename In_kernel::Collinear_3 collinear;
     m_input_float_degenerate = false;
@@ -306,11 +311,12 @@ class Common_subdivision_builder {
         surely = surely_not_collinear_3(p[0].x(), p[0].y(), p[0].z(), p[1].x(), p[1].y(), p[1].z(),
                                         p[2].x(), p[2].y(), p[2].z(), zero);
       if (zero) m_input_float_degenerate = true; // zero_area_faces counted per piece then
-      if (!surely && collinear(p[0], p[1], p[2]))
+      if (!surely && !mollified && collinear(p[0], p[1], p[2]))
         return error("input face " + std::to_string(f) + " (vertices " + std::to_string(c[0]) +
                      ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) +
                      ") has zero area: its corners are collinear or coincide, so crossings "
-                     "inside it cannot be placed (remove or repair degenerate faces first)");
+                     "inside it cannot be placed (repair degenerate faces first, or mollify the "
+                     "triangulation: Intrinsic_triangulation::mollify())");
       return true;
     };
     std::size_t c[3];
@@ -658,7 +664,9 @@ class Common_subdivision_builder {
     const double L3 = std::sqrt(CGAL::to_double(CGAL::squared_distance(p_u, p_w)));
     if (!(len2 > 0) || !std::isfinite(static_cast<double>(len2)))
       return error("input edge " + std::to_string(in_edge) + " unfolds to a degenerate segment");
-    const double unfold_err = std::abs(std::sqrt(static_cast<double>(len2)) - L3) / L3;
+    // (a mollified input edge has the intrinsic length L3 + δ)
+    const double L_in = L3 + m_tr.mollification_delta();
+    const double unfold_err = std::abs(std::sqrt(static_cast<double>(len2)) - L_in) / L_in;
     if (unfold_err > out.m_stats.max_unfolding_error) out.m_stats.max_unfolding_error = unfold_err;
     const Unfolding_real inv_len2 = 1 / len2;
     Unfolding_real s_prev = 0;
