@@ -14,7 +14,8 @@ meshes alike (the latter are cut into charts by the tool's default
 has a wall-clock timeout (the machine is shared: keep the sweep moderate).
 
 Per run it records: exit code and stats.json status; "NaN check": whether
-any number in uv.obj, intrinsic_lengths.txt or stats.json is NaN or
+any number in uv.obj, intrinsic.obj, intrinsic_lengths.txt, layout.svg or
+stats.json is NaN or
 infinite (stats.json writes non-finite doubles as null: a null energy
 counts as NaN; the atlas's total energy of a conformal run is null by
 design, per-chart energies are checked instead); inverted UV triangles
@@ -28,6 +29,7 @@ import csv
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -52,17 +54,15 @@ def selected(row):
             or "zero_area" in notes or "CAD" in notes)
 
 
+NON_FINITE = re.compile(r"(?<![A-Za-z])(nan|inf|infinity)(?![A-Za-z])", re.IGNORECASE)
+
+
 def bad_numbers(path):
-    """Count of NaN / infinite tokens in a text file (None if absent)."""
+    """Count of NaN / infinite numbers written in a text file (None if absent)."""
     if not os.path.isfile(path):
         return None
-    n = 0
     with open(path) as f:
-        for line in f:
-            for w in line.split():
-                if w.lower().lstrip("+-") in ("nan", "inf", "infinity", "-nan"):
-                    n += 1
-    return n
+        return len(NON_FINITE.findall(f.read()))
 
 
 def stats_nan(stats):
@@ -101,7 +101,7 @@ def run_one(tool, mesh, energy, out, timeout, extra):
     r["status"] = stats.get("status", "?")
     r["inverted"] = stats.get("inverted_triangles", 0)
     nan = stats_nan(stats)
-    for name in ("uv.obj", "intrinsic_lengths.txt"):
+    for name in ("uv.obj", "intrinsic.obj", "intrinsic_lengths.txt", "layout.svg"):
         b = bad_numbers(os.path.join(out, name))
         nan += b or 0
     r["nan"] = nan

@@ -11,7 +11,8 @@ delta; the reported energies (mollified runs: of the mollified metric);
 their relative differences; and uv_energy.py on the mollified positions-only
 uv.obj (the input mesh with the mollified run's UVs, measured on the input
 geometry: what an evaluator of the exported file sees) relative to the
-unmollified positions-only energy. uv_energy.py skips faces of zero 3D area
+mollified positions-only energy (same UVs, input vs mollified metric: the
+effect of the metric alone) and to the unmollified one. uv_energy.py skips faces of zero 3D area
 except for symmetric Dirichlet, where it gives NaN on them (reported as
 such). A mesh whose unmollified run fails shows the failure.
 """
@@ -53,8 +54,8 @@ def main():
     a = ap.parse_args()
     print("| mesh | energy | delta | flips: mollified | flips: not | rel. diff | "
           "no flips: mollified | no flips: not | rel. diff | uv_energy.py of mollified "
-          "no-flips UVs, rel. to not |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+          "no-flips UVs | rel. to mollified | rel. to not |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for mesh in a.meshes:
         name = os.path.splitext(os.path.basename(mesh))[0]
         for cli_name, key in ENERGIES:
@@ -76,10 +77,12 @@ def main():
             e = lambda s: s["energy"] if s else None
             fmt = lambda s, err="": ("%.10g" % s["energy"]) if s else ("failed: " + err[:60])
             delta = mf["mollification"]["delta"] if mf else None
-            evs = "NaN" if ev is not None and ev != ev else rel(ev, e(un))
-            print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            nan = ev is not None and ev != ev
+            print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 name, key, "%.3g" % delta if delta is not None else "-", fmt(mf), fmt(uf, uerr),
-                rel(e(mf), e(uf)), fmt(mn), fmt(un), rel(e(mn), e(un)), evs))
+                rel(e(mf), e(uf)), fmt(mn), fmt(un), rel(e(mn), e(un)),
+                "NaN" if nan else ("%.10g" % ev if ev is not None else "-"),
+                "-" if nan else rel(ev, e(mn)), "-" if nan else rel(ev, e(un))))
             sys.stdout.flush()
     return 0
 

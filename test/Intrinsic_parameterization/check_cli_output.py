@@ -150,11 +150,15 @@ def main():
         check(close(stats.get("uv_obj_energy"), e_file),
               "uv_obj_energy %r == uv_energy.py %s %r (1e-9 rel)"
               % (stats.get("uv_obj_energy"), key, e_file))
-    if stats.get("uv_obj_exact") and mollified:
-        inv = stats.get("inverted_triangles", -1) + stats.get("degenerate_uv_triangles", 0)
-        check(inv == ev["inverted"] + ev["degenerate_uv"],
-              "inverted+degenerate UV triangles %d == evaluator's %d"
-              % (inv, ev["inverted"] + ev["degenerate_uv"]))
+    if mollified:
+        # (uv_obj_exact is false: the energies are not those of the input geometry; UV
+        # orientations are, when uv.obj is the exact map)
+        if (stats.get("uv_obj_is_common_subdivision")
+                or not stats.get("intrinsic_triangulation", {}).get("differs_from_input")):
+            inv = stats.get("inverted_triangles", -1) + stats.get("degenerate_uv_triangles", 0)
+            check(inv == ev["inverted"] + ev["degenerate_uv"],
+                  "inverted+degenerate UV triangles %d == evaluator's %d"
+                  % (inv, ev["inverted"] + ev["degenerate_uv"]))
     elif stats.get("uv_obj_exact"):
         check(close(stats.get("energy"), e_file),
               "energy %r == uv_energy.py %s %r (1e-9 rel)" % (stats.get("energy"), key, e_file))

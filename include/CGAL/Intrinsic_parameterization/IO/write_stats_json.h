@@ -184,7 +184,9 @@ void write_outer_iterations(Json_writer& j, const Parameterization_result<GT>& r
   j.end_array();
 }
 
-inline void write_export(Json_writer& j, const Export_report& exported) {
+// `mollified`: the result's metric is mollified (delta > 0), so uv.obj, in
+// the input geometry, does not reproduce its energy exactly
+inline void write_export(Json_writer& j, const Export_report& exported, bool mollified) {
   j.member("uv_obj_is_common_subdivision", exported.uv_obj_is_common_subdivision);
   j.member("uv_obj_triangulation",
            exported.uv_obj_is_common_subdivision ? "common subdivision" : "input");
@@ -193,8 +195,8 @@ inline void write_export(Json_writer& j, const Export_report& exported) {
   j.member("subdivision_vertices", exported.subdivision.vertices);
   j.member("subdivision_vertex_ratio", exported.subdivision.vertex_ratio);
   j.member("subdivision_seconds", exported.subdivision.seconds);
-  j.member("uv_obj_exact",
-           exported.uv_obj_is_common_subdivision || !exported.triangulation_changed);
+  j.member("uv_obj_exact", !mollified && (exported.uv_obj_is_common_subdivision ||
+                                          !exported.triangulation_changed));
   j.key("files").begin_array();
   for (const std::string& f : exported.files)
     j.value(f);
@@ -308,7 +310,7 @@ std::string stats_json(const Parameterization_result<GT>& res, const Run_informa
   j.end_object();
 
   internal::write_outer_iterations(j, res);
-  if (exported) internal::write_export(j, *exported);
+  if (exported) internal::write_export(j, *exported, res.mollification_delta > 0);
   if (res.options.compare_baseline && res.baseline) internal::write_baseline(j, res);
   j.end_object();
   return j.str();
