@@ -207,6 +207,18 @@ BOOST_AUTO_TEST_CASE(mollify_adds_the_smallest_delta) {
   BOOST_TEST(dz == z.mollification_margin());
 }
 
+// A margin below the rounding of the lengths: l + delta rounds back to l on
+// the collinear face, so delta is doubled until every triangle is strictly
+// valid (exactly).
+BOOST_AUTO_TEST_CASE(mollify_with_a_margin_below_rounding) {
+  Tr tr(ip_test::load(data("degenerate/collinear_face_grid.off")));
+  const double delta = tr.mollify(1e-18);
+  BOOST_TEST_REQUIRE(tr.is_valid(), tr.error());
+  BOOST_TEST(delta > tr.mollification_margin()); // doubled at least once
+  BOOST_TEST(delta < 1e-9);
+  check_lengths(tr, "margin 1e-18");
+}
+
 // A mesh whose faces all have the margin is not changed.
 BOOST_AUTO_TEST_CASE(mollify_leaves_good_meshes_alone) {
   const Mesh mesh = ip_test::load(ip_test::repo_mesh("instyx_hemisphere_small"));

@@ -254,8 +254,8 @@ public:
   /// flip and the common subdivision run on the result; faces that already
   /// had the margin change by δ relative to their size (δ = 0 when all do:
   /// nothing changes). When rounding of l + δ would still leave a triangle
-  /// without a strict triangle inequality (lengths spanning more than ~1e9),
-  /// δ is doubled until none does. Call it before any flip: the lengths of
+  /// without a strict triangle inequality (edges longer than ~1e10 × the
+  /// mean), δ is doubled until none does. Call it before any flip: the lengths of
   /// flipped edges are not re-derived. Returns δ; on a triangulation whose
   /// edges all have zero length (nothing to measure the margin against) or
   /// with a non-finite or non-positive `relative_margin`, `is_valid()`
@@ -290,18 +290,18 @@ public:
       std::vector<double> original(m_mesh.number_of_edges());
       for (edge_descriptor e : m_mesh.edges())
         original[e.idx()] = m_length[e];
-      for (int attempt = 0; attempt < 64; ++attempt) {
+      for (int attempt = 0;; ++attempt) {
         for (edge_descriptor e : m_mesh.edges())
           m_length[e] = original[e.idx()] + delta;
-        if (has_valid_triangles()) break;
+        face_descriptor bad;
+        if (has_valid_triangles(&bad)) break;
+        if (attempt == 63 || !std::isfinite(2 * delta)) {
+          m_error = "mollification failed: face " + std::to_string(bad.idx()) +
+                    " violates the triangle inequality after adding " + std::to_string(delta) +
+                    " to every edge";
+          return delta;
+        }
         delta *= 2;
-      }
-      face_descriptor bad;
-      if (!has_valid_triangles(&bad)) {
-        m_error = "mollification failed: face " + std::to_string(bad.idx()) +
-                  " violates the triangle inequality after adding " + std::to_string(delta) +
-                  " to every edge";
-        return delta;
       }
       m_delaunay.assign(m_mesh.number_of_edges(), unknown_sign);
       m_all_faces_valid = 1;
