@@ -151,7 +151,9 @@ inline CGAL::Surface_mesh_parameterization::Error_code to_parameterizer_error(Va
 /// the mesh is refused, parameterize each component through a
 /// `CGAL::Face_filtered_graph` instead), with no exactly degenerate triangle
 /// (unless `Validation_options::allow_degenerate_faces` is set in
-/// `Parameterization_options::validation`).
+/// `Parameterization_options::validation`, or `Parameterization_options::
+/// mollify`, which parameterizes zero-length edges and zero-area faces on
+/// the intrinsically mollified metric).
 ///
 /// Copies of a parameterizer share the record of the last call (CGAL's
 /// `parameterize()` works on a copy), so do not run copies concurrently.
