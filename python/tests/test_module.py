@@ -11,6 +11,7 @@
 
 import json
 import os
+import re
 import signal
 import subprocess
 import threading
@@ -252,7 +253,8 @@ def bad_meshes():
     yield "two_components", V + [[x + 100 for x in p] for p in V], F + [
         [i + len(V) for i in t] for t in F], []
     yield "closed", tet_V, tet_F, []
-    yield "degenerate_face", [[0, 0, 0], [1, 0, 0], [2, 0, 0]], [[0, 1, 2]], []
+    # (the tool mollifies degenerate faces by default, the library does not)
+    yield "degenerate_face", [[0, 0, 0], [1, 0, 0], [2, 0, 0]], [[0, 1, 2]], ["--no-mollify"]
     yield "isolated_vertex", V + [[5, 5, 5]], F, ["--strict"]
     yield "repeated_vertex", V, F[:-1] + [[0, 0, 1]], []
     yield "non_finite", [[float("nan"), 0, 0]] + V[1:], F, []
@@ -265,6 +267,9 @@ def test_refusals_match_cli(case, tmp_path):
     path = str(tmp_path / (name + (".ply" if name == "non_finite" else ".off")))
     (write_ply if name == "non_finite" else write_off)(path, np.array(V, float), F)
     want = cli_error(path, tmp_path, args)
+    # (the tool's hint about what it would do without --no-mollify)
+    want = re.sub(r" \(without --no-mollify it would be parameterized on the intrinsically "
+                  r"mollified metric\)$", "", want)
     with pytest.raises(ValueError) as e:
         ip.parameterize(np.array(V), np.array(F))
     assert str(e.value) == want
