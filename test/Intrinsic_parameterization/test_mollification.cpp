@@ -7,11 +7,13 @@
 // lengths finite and triangles strictly valid, UVs finite, no inverted
 // triangle, and the common subdivision's 3D area equals the input area with
 // every vertex on the boundary of the input face its piece belongs to. Off
-// by default: the same meshes are then refused, naming the element.
+// by default: the same meshes are then refused, naming the element (also
+// through Intrinsic_parameterizer_3 and CGAL's parameterize()).
 #define BOOST_TEST_MODULE test_mollification
 #include <boost/test/unit_test.hpp>
 
 #include <CGAL/Intrinsic_parameterization/Common_subdivision.h>
+#include <CGAL/Intrinsic_parameterization/Intrinsic_parameterizer_3.h>
 #include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_parameterization/energies/ARAP_energy.h>
 #include <CGAL/Intrinsic_parameterization/energies/Conformal_energy.h>
@@ -20,6 +22,8 @@
 #include <CGAL/Intrinsic_parameterization/parameterize.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/bounding_box.h>
 
@@ -288,4 +292,29 @@ BOOST_AUTO_TEST_CASE(capsule_with_zero_area_faces) {
   const Mesh mesh = ip_test::load(ip_test::repo_mesh("trimesh_capsule"));
   run_energy<IP::Harmonic_energy>(mesh, "trimesh_capsule");
   run_energy<IP::Symmetric_Dirichlet_energy>(mesh, "trimesh_capsule");
+}
+
+// The CGAL Parameterizer_3 model: the same option, through CGAL's parameterize().
+BOOST_AUTO_TEST_CASE(cgal_parameterizer_with_mollification) {
+  namespace SMP = CGAL::Surface_mesh_parameterization;
+  typedef IP::Intrinsic_parameterizer_3<Mesh> Parameterizer;
+  Mesh mesh = ip_test::load(data("degenerate/zero_length_edge_grid.off"));
+  auto uv = mesh.add_property_map<Mesh::Vertex_index, K::Point_2>("v:uv").first;
+  const auto bhd = CGAL::Polygon_mesh_processing::longest_border(mesh).first;
+  Parameterizer refusing; // library default: refused, naming the edge
+  BOOST_TEST(SMP::parameterize(mesh, refusing, bhd, uv) == SMP::ERROR_WRONG_PARAMETER);
+  BOOST_TEST(refusing.error_message().find("edge (14,15)") != std::string::npos,
+             refusing.error_message());
+  for (bool flips : {false, true}) {
+    Parameterizer p(Parameterizer::default_options().set_mollify(true).set_flips(flips));
+    const SMP::Error_code code = SMP::parameterize(mesh, p, bhd, uv);
+    // with flips the UVs on the mesh's own faces may invert (documented); without, OK
+    if (!flips) BOOST_TEST(code == SMP::OK, p.error_message());
+    BOOST_TEST_REQUIRE(p.has_result());
+    BOOST_TEST(p.result().mollification_delta == p.result().mollification_margin);
+    BOOST_TEST(p.result().inverted_triangles == 0u);
+    for (auto v : mesh.vertices())
+      BOOST_TEST_REQUIRE((std::isfinite(uv[v].x()) && std::isfinite(uv[v].y())));
+    check_lengths(*p.triangulation(), flips ? "parameterizer, flips" : "parameterizer");
+  }
 }
