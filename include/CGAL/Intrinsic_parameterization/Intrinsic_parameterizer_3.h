@@ -151,7 +151,9 @@ inline CGAL::Surface_mesh_parameterization::Error_code to_parameterizer_error(Va
 /// the mesh is refused, parameterize each component through a
 /// `CGAL::Face_filtered_graph` instead), with no exactly degenerate triangle
 /// (unless `Validation_options::allow_degenerate_faces` is set in
-/// `Parameterization_options::validation`).
+/// `Parameterization_options::validation`, or `Parameterization_options::
+/// mollify`, which parameterizes zero-length edges and zero-area faces on
+/// the intrinsically mollified metric).
 ///
 /// Copies of a parameterizer share the record of the last call (CGAL's
 /// `parameterize()` works on a copy), so do not run copies concurrently.
@@ -291,7 +293,8 @@ class Intrinsic_parameterizer_3 {
                       "through a CGAL::Face_filtered_graph)");
 
     if (m_options.validate_input) {
-      const Validation_result v = validate_disk_triangle_mesh(mesh, m_options.validation);
+      const Validation_result v =
+          validate_disk_triangle_mesh(mesh, m_options.effective_validation());
       if (!v.ok())
         return fail(internal::to_parameterizer_error(v.code),
                     std::string(validation_code_name(v.code)) + ": " + v.message);

@@ -266,6 +266,8 @@ void write_chart_result(internal::Json_writer& j, const Result& r) {
   j.member("degenerate_uv_triangles", r.degenerate_uv_triangles);
   j.member("boundary_self_intersections", r.boundary_self_intersections);
   j.member("uv_obj_energy", r.textured_mesh_energy.reported);
+  // (Parameterization_options::mollify: the chart's energy is of its mollified metric)
+  j.member("mollification_delta", r.mollification_delta);
   j.member("flips", r.alternation.total_flips);
   j.member("outer_iterations", r.alternation.iterations.size());
   j.member("position_iterations", r.position_iterations);

@@ -160,6 +160,8 @@ void write_options(Json_writer& j, const Parameterization_result<GT>& res) {
   j.member("injective", opt.optimizer.injective);
   j.member("allow_degenerate", opt.validation.allow_degenerate_faces);
   j.member("strict", opt.validation.strict);
+  j.member("mollify", opt.mollify);
+  j.member("mollification_margin", opt.mollification_margin);
   j.end_object();
 }
 
@@ -183,7 +185,9 @@ void write_outer_iterations(Json_writer& j, const Parameterization_result<GT>& r
   j.end_array();
 }
 
-inline void write_export(Json_writer& j, const Export_report& exported) {
+// `mollified`: the result's metric is mollified (delta > 0), so uv.obj, in
+// the input geometry, does not reproduce its energy exactly
+inline void write_export(Json_writer& j, const Export_report& exported, bool mollified) {
   j.member("uv_obj_is_common_subdivision", exported.uv_obj_is_common_subdivision);
   j.member("uv_obj_triangulation",
            exported.uv_obj_is_common_subdivision ? "common subdivision" : "input");
@@ -202,8 +206,8 @@ inline void write_export(Json_writer& j, const Export_report& exported) {
   j.member("subdivision_vertices", exported.subdivision.vertices);
   j.member("subdivision_vertex_ratio", exported.subdivision.vertex_ratio);
   j.member("subdivision_seconds", exported.subdivision.seconds);
-  j.member("uv_obj_exact",
-           exported.uv_obj_is_common_subdivision || !exported.triangulation_changed);
+  j.member("uv_obj_exact", !mollified && (exported.uv_obj_is_common_subdivision ||
+                                          !exported.triangulation_changed));
   j.key("files").begin_array();
   for (const std::string& f : exported.files)
     j.value(f);
@@ -264,6 +268,17 @@ std::string stats_json(const Parameterization_result<GT>& res, const Run_informa
   j.member("degenerate_uv_triangles", res.degenerate_uv_triangles);
   j.member("boundary_self_intersections", res.boundary_self_intersections);
 
+  // intrinsic mollification (Parameterization_options::mollify): with
+  // delta > 0 the energies above are those of the mollified metric
+  j.key("mollification").begin_object();
+  j.member("enabled", res.mollified);
+  j.member("delta", res.mollification_delta);
+  j.member("margin", res.mollification_margin);
+  j.member("energies_measured_on", res.mollification_delta > 0
+                                       ? "the mollified metric (every edge length + delta)"
+                                       : "the input metric");
+  j.end_object();
+
   j.key("iterations").begin_object();
   j.member("positions", res.position_iterations);
   j.member("outer", res.alternation.iterations.size());
@@ -307,7 +322,7 @@ std::string stats_json(const Parameterization_result<GT>& res, const Run_informa
   j.end_object();
 
   internal::write_outer_iterations(j, res);
-  if (exported) internal::write_export(j, *exported);
+  if (exported) internal::write_export(j, *exported, res.mollification_delta > 0);
   if (res.options.compare_baseline && res.baseline) internal::write_baseline(j, res);
   j.end_object();
   return j.str();
