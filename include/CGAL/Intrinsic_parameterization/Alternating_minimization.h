@@ -23,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -44,7 +45,12 @@ struct Position_step_result {
   std::size_t iterations = 0;
   bool converged = true;   ///< false when stopped by an iteration budget or cap
   bool hit_cap = false;    ///< stopped by the optimizer's own iteration cap
+  /// Asked to stop (see `Optimizer_options::iteration_callback`): the
+  /// alternation ends with this step's UVs.
+  bool stopped = false;
 };
+
+struct Outer_iteration_record;
 
 /// Options of `alternating_minimization()`.
 struct Alternation_options {
@@ -98,6 +104,12 @@ struct Alternation_options {
   /// inner iterations (room for the optimizers' default cap of 1000
   /// iterations).
   std::size_t max_outer = 0;
+  /// Called at the end of each outer iteration after which the alternation
+  /// goes on, with its index and record; returning false stops the
+  /// alternation there (`Alternation_result::stopped`) with the current
+  /// triangulation and UVs (each flip pass lowers the energy at fixed UVs,
+  /// so they are the best so far). Empty (default): never called.
+  std::function<bool(std::size_t outer, const Outer_iteration_record&)> outer_callback;
 
   static constexpr std::size_t automatic_flip_every = static_cast<std::size_t>(-1);
   static constexpr double automatic_first_flip_decrease = -1;
@@ -224,6 +236,10 @@ struct Alternation_result {
   bool hit_max_outer = false;
   bool stopped_by_outer_tolerance = false; ///< see `Alternation_options::relative_outer_tolerance`
   bool stopped_by_flip_gain = false;       ///< see `Alternation_options::min_relative_flip_gain`
+  /// Asked to stop, by a position step (`Position_step_result::stopped`) or
+  /// `Alternation_options::outer_callback`: the triangulation and UVs are the
+  /// last accepted ones, not necessarily a fixed point.
+  bool stopped = false;
   double seconds = 0;
 };
 
@@ -298,6 +314,12 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
     rec.position_iterations = p.iterations;
     rec.positions_converged = p.converged;
     rec.energy_after_flips = p.energy;
+    if (p.stopped) {
+      res.energy = p.energy;
+      res.iterations.push_back(rec);
+      res.stopped = true;
+      break;
+    }
     const double position_gain = outer == 0 ? std::numeric_limits<double>::infinity()
                                             : res.iterations.back().energy_after_flips - p.energy;
     if (last_step) {
@@ -334,6 +356,10 @@ Alternation_result alternating_minimization(Intrinsic_triangulation<GeomTraits>&
     // Done when positions converged and no flip was made (with a budget, an
     // unconverged position step continues even without flips).
     if (!flipped && (p.converged || p.hit_cap || (budget == 0 && !first_paused))) break;
+    if (options.outer_callback && !options.outer_callback(outer, rec)) {
+      res.stopped = true;
+      break;
+    }
     if (outer + 1 >= max_outer) {
       res.hit_max_outer = true;
       if (!flipped) break;

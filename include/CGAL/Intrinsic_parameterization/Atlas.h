@@ -161,6 +161,13 @@ struct Atlas_result {
   /// to the atlas: energies are reported in the optimizers' scale.
   double uv_scale = 1;
   double seconds_cut = 0, seconds_parameterize = 0, seconds_pack = 0;
+  /// Some chart was stopped (`Error_code::STOPPED`, see
+  /// `Parameterization_options::progress` and `time_limit_seconds`, which
+  /// apply to the whole atlas): why, else `Stop_reason::None`. The charts
+  /// after it stop at their first check, so the atlas is complete but not
+  /// converged; `ok` stays true when every chart has a map.
+  Stop_reason stop_reason = Stop_reason::None;
+  bool stopped_by_request = false;
   std::size_t failed_charts() const {
     std::size_t n = 0;
     for (const auto& c : charts)
@@ -225,6 +232,7 @@ Atlas_result<Point_3> parameterize_atlas(const CGAL::Surface_mesh<Point_3>& tm,
   };
   Atlas_result<Point_3> atlas;
   auto t = Clock::now();
+  const auto t_start = t;
   Cut_graph cut = compute_cut_graph(tm, options.cut);
   if (seams) {
     if (seams->size() != tm.number_of_edges()) {
@@ -278,13 +286,37 @@ Atlas_result<Point_3> parameterize_atlas(const CGAL::Surface_mesh<Point_3>& tm,
     ac.chart = std::move(charts[c]);
     auto uv = ac.chart.mesh
                   .template add_property_map<typename CGAL::Surface_mesh<Point_3>::Vertex_index,
-                                             Eigen::Vector2d>("v:uv")
-                  .first;
+                                             Eigen::Vector2d>("v:uv", Eigen::Vector2d::Zero())
+                  .first; // (an explicit default: -Wmaybe-uninitialized)
     Parameterization_options po = options.parameterization;
     po.validate_input = false; // checked above
+    // progress: chart c of n, time since the atlas started; the time limit
+    // is the atlas's (what is left of it; once stopped, every later chart
+    // stops at its first check and still gives a valid map)
+    const Progress_callback& user = options.parameterization.progress;
+    const double offset = seconds_since(t_start);
+    const std::size_t n = charts.size();
+    po.progress = [&user, offset, c, n, &atlas](const Progress& p) {
+      Progress q = p;
+      q.chart = c;
+      q.charts = n;
+      q.seconds += offset;
+      const bool go_on = !user || user(q);
+      return go_on && !atlas.stopped_by_request;
+    };
+    if (po.time_limit_seconds > 0)
+      po.time_limit_seconds = (std::max)(po.time_limit_seconds - offset, 1e-9);
     ac.result = parameterize(ac.chart.mesh, energy, uv, po);
+    // the options as given (the wrapper above refers to locals of this call)
+    ac.result.options.progress = options.parameterization.progress;
+    ac.result.options.time_limit_seconds = options.parameterization.time_limit_seconds;
+    if (ac.result.code == Error_code::STOPPED) {
+      atlas.stop_reason = ac.result.stop_reason;
+      atlas.stopped_by_request = ac.result.stop_reason == Stop_reason::Requested;
+    }
     ac.chart.mesh.remove_property_map(uv);
-    ac.packed = ac.result.code == Error_code::OK || ac.result.code == Error_code::INVERTED_RESULT;
+    ac.packed = ac.result.code == Error_code::OK || ac.result.code == Error_code::INVERTED_RESULT ||
+                ac.result.code == Error_code::STOPPED;
     if (!ac.packed) {
       ac.error = ac.result.message;
       if (atlas.message.empty())
@@ -294,6 +326,14 @@ Atlas_result<Point_3> parameterize_atlas(const CGAL::Surface_mesh<Point_3>& tm,
     ac.surface_area = ac.result.triangulation ? ac.result.triangulation->total_area() : 0;
   }
   atlas.seconds_parameterize = seconds_since(t);
+  if (options.parameterization.progress) {
+    Progress q;
+    q.phase = Progress_phase::Packing;
+    q.chart = charts.empty() ? 0 : charts.size() - 1;
+    q.charts = charts.size();
+    q.seconds = seconds_since(t_start);
+    options.parameterization.progress(q); // (packing is not interrupted)
+  }
 
   // one texel density, then the shelves
   t = Clock::now();

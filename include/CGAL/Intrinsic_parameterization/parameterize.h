@@ -33,9 +33,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <locale>
 #include <memory>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -50,15 +53,78 @@ enum class Error_code {
   OPTIMIZER_FAILED, ///< a position optimizer failed (message says why)
   INVERTED_RESULT,  ///< finished, but the result has inverted UV triangles where the energy forbids
                     ///< them
-  INVALID_OPTION    ///< an option is out of range (message names it); nothing was done
+  INVALID_OPTION,   ///< an option is out of range (message names it); nothing was done
+  /// stopped by `Parameterization_options::time_limit_seconds` or by the
+  /// progress callback (`Parameterization_result::stop_reason` says which):
+  /// the result holds the best UVs and triangulation reached so far
+  STOPPED
 };
 
 inline const char* error_code_message(Error_code c) {
-  static const char* const msg[] = {"success", "invalid input mesh", "position optimizer failed",
+  static const char* const msg[] = {"success",
+                                    "invalid input mesh",
+                                    "position optimizer failed",
                                     "the result has inverted UV triangles",
-                                    "an option is out of range"};
+                                    "an option is out of range",
+                                    "stopped before convergence (time limit or request)"};
   return msg[static_cast<int>(c)];
 }
+
+/// What `parameterize()` is doing when it calls the progress callback.
+enum class Progress_phase {
+  Initialization,     ///< before the first position step (start map, set-up)
+  Optimization,       ///< after an iteration of an iterative position optimizer
+  Flips,              ///< after a flip pass (the end of an outer iteration)
+  Common_subdivision, ///< before extracting the common subdivision
+  Baseline,           ///< inside the positions-only baseline (`compare_baseline`)
+  Packing             ///< `parameterize_atlas()`: before packing the charts
+};
+
+inline const char* progress_phase_name(Progress_phase p) {
+  switch (p) {
+  case Progress_phase::Initialization:
+    return "initialization";
+  case Progress_phase::Optimization:
+    return "optimization";
+  case Progress_phase::Flips:
+    return "flips";
+  case Progress_phase::Common_subdivision:
+    return "common subdivision";
+  case Progress_phase::Baseline:
+    return "baseline";
+  case Progress_phase::Packing:
+    return "packing";
+  }
+  return "unknown";
+}
+
+inline std::ostream& operator<<(std::ostream& os, Progress_phase p) {
+  return os << progress_phase_name(p);
+}
+
+/// What the progress callback (`Parameterization_options::progress`) is told.
+struct Progress {
+  Progress_phase phase = Progress_phase::Initialization;
+  std::size_t chart = 0;           ///< index of the chart (`parameterize_atlas()`), 0 for one disk
+  std::size_t charts = 1;          ///< number of charts
+  std::size_t outer_iteration = 0; ///< index of the current outer iteration of Algorithm 1
+  int inner_iteration = 0;         ///< iterations of the current position step so far
+  /// Raw energy of the current UVs (conformal, during its refinement: the
+  /// energy divided by the UV area); NaN when there is none yet.
+  double energy = std::numeric_limits<double>::quiet_NaN();
+  std::size_t flips = 0; ///< intrinsic flips made so far (this chart)
+  double seconds = 0;    ///< since the call of `parameterize()` (`parameterize_atlas()`)
+};
+
+/// The progress callback: returns false to ask the run to stop.
+typedef std::function<bool(const Progress&)> Progress_callback;
+
+/// Why a run stopped before its own stopping rules (`Error_code::STOPPED`).
+enum class Stop_reason {
+  None,       ///< it did not
+  Time_limit, ///< `Parameterization_options::time_limit_seconds` was reached
+  Requested   ///< the progress callback returned false
+};
 
 inline std::ostream& operator<<(std::ostream& os, Error_code c) {
   return os << error_code_message(c);
@@ -96,7 +162,32 @@ struct Parameterization_options {
   /// process pays the page faults of touching its memory, which would bias
   /// the time ratio.
   bool compare_baseline = false;
+  /// Called at least once per outer iteration of Algorithm 1 and once per
+  /// iteration of the iterative position optimizers (projected Newton, ARAP
+  /// local/global, the conformal refinement), at the start and before the
+  /// common subdivision. Returning false asks to stop: the run ends after
+  /// the current iteration or flip pass with `Error_code::STOPPED` and the
+  /// best result so far (the last accepted UVs and triangulation: the
+  /// energy never increases along a run), its common subdivision extracted
+  /// when enabled. Once stopped, the callback is still called for the
+  /// remaining phases; its answer then no longer matters. Empty: none.
+  Progress_callback progress;
+  /// Stop (as the callback would, `Stop_reason::Time_limit`) once this many
+  /// seconds have passed since `parameterize()` was called; checked where
+  /// the callback is called, so a single long iteration or flip pass may
+  /// overrun it. 0 (default): no limit. Runs are deterministic (same input
+  /// and options, same result) only without a time limit and without a
+  /// callback that stops them.
+  double time_limit_seconds = 0;
 
+  Parameterization_options& set_progress(Progress_callback f) {
+    progress = std::move(f);
+    return *this;
+  }
+  Parameterization_options& set_time_limit(double seconds) {
+    time_limit_seconds = seconds;
+    return *this;
+  }
   Parameterization_options& set_flips(bool b) {
     alternation.flips = b;
     return *this;
@@ -159,6 +250,23 @@ inline Parameterization_options baseline_options(Parameterization_options o) {
   return o;
 }
 
+/// "time limit", "requested", or "" for `Stop_reason::None`.
+inline const char* stop_reason_name(Stop_reason r) {
+  switch (r) {
+  case Stop_reason::None:
+    return "";
+  case Stop_reason::Time_limit:
+    return "time limit";
+  case Stop_reason::Requested:
+    return "requested";
+  }
+  return "";
+}
+
+inline std::ostream& operator<<(std::ostream& os, Stop_reason r) {
+  return os << (r == Stop_reason::None ? "none" : stop_reason_name(r));
+}
+
 /// The result of `parameterize()`.
 template <class GeomTraits = CGAL::Epick>
 struct Parameterization_result {
@@ -166,10 +274,16 @@ struct Parameterization_result {
 
   Error_code code = Error_code::OK;
   std::string message;
+  /// With `Error_code::STOPPED`: by the time limit or by the callback.
+  Stop_reason stop_reason = Stop_reason::None;
   const char* energy_name = "";
   bool energy_divided_by_uv_area = false; ///< the energy's `report_divided_by_uv_area`
   double energy = 0;     ///< in the reporting convention (conformal: divided by the UV area)
   double raw_energy = 0; ///< Σ area × density
+  /// Raw energy of the start map of the first position step (the Tutte
+  /// embedding or the given UVs) for the iterative optimizers, NaN for the
+  /// direct solvers: a stopped run's `raw_energy` is at most this.
+  double start_raw_energy = std::numeric_limits<double>::quiet_NaN();
   double uv_area = 0;
   std::size_t inverted_triangles = 0; ///< exact orientation on the intrinsic triangles
   std::size_t degenerate_uv_triangles = 0;
@@ -223,7 +337,8 @@ struct Parameterization_result {
   /// @}
 
   bool ok() const { return code == Error_code::OK; }
-  /// A ready texture: an optimization result (`ok()` or `INVERTED_RESULT`)
+  bool stopped() const { return code == Error_code::STOPPED; }
+  /// A ready texture: an optimization result (`ok()`, `INVERTED_RESULT` or `STOPPED`)
   /// with the data `IO::write_parameterization()` needs.
   bool has_texture_data() const {
     return triangulation && input_triangulation && uv.size() == triangulation->number_of_vertices();
@@ -235,6 +350,9 @@ struct Parameterization_result {
 /// string; `parameterize()` refuses such options (`Error_code::INVALID_OPTION`)
 /// before anything runs.
 inline std::string parameterization_options_error(const Parameterization_options& options) {
+  if (!internal::finite_at_least(options.time_limit_seconds, 0))
+    return internal::option_error("Parameterization_options::time_limit_seconds", "finite and >= 0",
+                                  options.time_limit_seconds);
   const std::string a = alternation_options_error(options.alternation);
   return a.empty() ? optimizer_options_error(options.optimizer) : a;
 }
@@ -267,6 +385,43 @@ inline double seconds_since(Parameterization_clock::time_point t) {
   return std::chrono::duration<double>(Parameterization_clock::now() - t).count();
 }
 
+// The progress callback and the time limit of one `parameterize()` call:
+// `report()` fills in the chart and the time, calls the callback and says
+// whether to go on. A stop is sticky: every later report says stop, so the
+// baseline, the main run and their position steps all end at their next
+// check.
+struct Run_monitor {
+  Progress_callback callback;
+  double time_limit = 0;
+  Parameterization_clock::time_point start = Parameterization_clock::now();
+  Stop_reason reason = Stop_reason::None;
+  bool baseline = false; // (inside the baseline: phase `Baseline`)
+  std::size_t outer = 0; // the current outer iteration
+  std::size_t flips = 0; // flips so far
+  double energy = std::numeric_limits<double>::quiet_NaN();
+
+  explicit Run_monitor(const Parameterization_options& o)
+      : callback(o.progress), time_limit(o.time_limit_seconds) {}
+
+  bool report(Progress_phase phase, int inner = 0) {
+    Progress p;
+    p.phase = baseline ? Progress_phase::Baseline : phase;
+    p.outer_iteration = outer;
+    p.inner_iteration = inner;
+    p.energy = energy;
+    p.flips = flips;
+    p.seconds = seconds_since(start);
+    const bool go_on = !callback || callback(p);
+    if (reason == Stop_reason::None) {
+      if (!go_on)
+        reason = Stop_reason::Requested;
+      else if (time_limit > 0 && p.seconds >= time_limit)
+        reason = Stop_reason::Time_limit;
+    }
+    return reason == Stop_reason::None;
+  }
+};
+
 // The alternation options `parameterize()` runs with for `options`: the
 // automatic values resolved for the energy's optimizer, the initial
 // triangulation of the quadratic shortcut, the Delaunay prefilter of the
@@ -292,10 +447,11 @@ Alternation_options effective_alternation_options(const Parameterization_options
 // Runs Algorithm 1 (or the positions-only baseline) on `tr` from `uv` and
 // fills `res` with the outcome: code, energies, orientation counts, records,
 // the final triangulation and UVs.
+// `monitor` receives the progress and may stop the run (`Error_code::STOPPED`).
 template <class DistortionEnergy, class GeomTraits>
 void run_alternation(Intrinsic_triangulation<GeomTraits>& tr, const DistortionEnergy& energy,
                      UV_map uv, const Parameterization_options& options,
-                     Parameterization_result<GeomTraits>& res) {
+                     Parameterization_result<GeomTraits>& res, Run_monitor& monitor) {
   const auto t0 = Parameterization_clock::now();
   res.alternation_options = effective_alternation_options<DistortionEnergy>(options);
   Optimizer_options opt = options.optimizer;
@@ -307,14 +463,26 @@ void run_alternation(Intrinsic_triangulation<GeomTraits>& tr, const DistortionEn
   const bool normalize_at_end =
       DistortionEnergy::report_divided_by_uv_area && opt.normalize_conformal_area;
   if (DistortionEnergy::report_divided_by_uv_area) opt.normalize_conformal_area = false;
+  monitor.outer = 0;
+  monitor.flips = 0;
+  monitor.energy = std::numeric_limits<double>::quiet_NaN();
+  opt.iteration_callback = [&](int iteration, double e) {
+    monitor.energy = e;
+    return monitor.report(Progress_phase::Optimization, iteration);
+  };
 
   Optimizer_result last;
+  bool first_step = true;
   auto position_step = [&](Intrinsic_triangulation<GeomTraits>& t, UV_map& u, std::size_t budget,
                            double pause_decrease) {
+    const bool first = first_step;
+    if (!first_step) ++monitor.outer;
+    first_step = false;
     Optimizer_options o = opt;
     if (budget > 0) o.max_iterations = static_cast<int>(budget);
     o.pause_relative_decrease = pause_decrease;
     last = optimize_positions(energy, t, u, o);
+    if (first && !last.energy_history.empty()) res.start_raw_energy = last.energy_history.front();
     Position_step_result p;
     p.ok = last.ok();
     p.message = last.message;
@@ -322,11 +490,19 @@ void run_alternation(Intrinsic_triangulation<GeomTraits>& tr, const DistortionEn
     p.iterations = static_cast<std::size_t>(last.iterations);
     p.converged = last.converged || DistortionEnergy::is_quadratic;
     p.hit_cap = last.hit_iteration_cap && budget == 0;
+    // (a direct solve, or an optimizer that stopped early: the stop shows at its end)
+    p.stopped = last.stopped || (last.ok() && monitor.reason != Stop_reason::None);
     return p;
   };
   Alternation_options alt = options.alternation;
   alt.initial = res.alternation_options.initial;
   alt.flip.delaunay_prefilter = res.alternation_options.flip.delaunay_prefilter;
+  alt.outer_callback = [&](std::size_t, const Outer_iteration_record& rec) {
+    monitor.flips += rec.flip_pass.flips;
+    monitor.energy = rec.energy_after_flips;
+    return monitor.report(Progress_phase::Flips);
+  };
+  monitor.report(Progress_phase::Initialization);
   res.alternation = alternating_minimization(tr, uv, energy, position_step, alt);
   for (const Outer_iteration_record& r : res.alternation.iterations) {
     res.seconds_positions += r.seconds_positions;
@@ -373,6 +549,23 @@ void run_alternation(Intrinsic_triangulation<GeomTraits>& tr, const DistortionEn
     res.code = Error_code::INVERTED_RESULT;
     res.message = std::to_string(oc.inverted) + " inverted and " + std::to_string(oc.degenerate) +
                   " degenerate UV triangles";
+  }
+  if (res.alternation.stopped) {
+    res.stop_reason = monitor.reason == Stop_reason::None ? Stop_reason::Requested : monitor.reason;
+    const std::string inverted = res.code == Error_code::INVERTED_RESULT ? res.message : "";
+    res.code = Error_code::STOPPED;
+    std::ostringstream m;
+    m.imbue(std::locale::classic());
+    m << "stopped (";
+    if (res.stop_reason == Stop_reason::Time_limit)
+      m << "time limit of " << options.time_limit_seconds << " s";
+    else
+      m << "requested by the progress callback";
+    m << ") after " << res.alternation.iterations.size() << " outer iteration(s) and "
+      << res.position_iterations << " position iteration(s); the result is the best so far, "
+      << "not converged";
+    if (!inverted.empty()) m << "; it has " << inverted;
+    res.message = m.str();
   }
   res.triangulation = std::make_shared<Intrinsic_triangulation<GeomTraits>>(tr);
   res.uv = std::move(uv);
@@ -441,15 +634,17 @@ void extract_texture_data(const Intrinsic_triangulation<GeomTraits>& input,
 // keeps the faster time of `runs` runs.
 template <class DistortionEnergy, class GeomTraits>
 void run_baseline(const Intrinsic_triangulation<GeomTraits>& input, const DistortionEnergy& energy,
-                  const Parameterization_options& options,
-                  Parameterization_result<GeomTraits>& res) {
+                  const Parameterization_options& options, Parameterization_result<GeomTraits>& res,
+                  Run_monitor& monitor) {
   const auto t0 = Parameterization_clock::now();
   Intrinsic_triangulation<GeomTraits> tb = input;
   auto b = std::make_shared<Parameterization_result<GeomTraits>>();
   b->energy_name = DistortionEnergy::name();
   b->energy_divided_by_uv_area = DistortionEnergy::report_divided_by_uv_area;
   b->options = baseline_options(options);
-  run_alternation(tb, energy, UV_map(), b->options, *b);
+  monitor.baseline = true;
+  run_alternation(tb, energy, UV_map(), b->options, *b, monitor);
+  monitor.baseline = false;
   if (res.baseline && res.baseline->ok() && b->ok())
     b->seconds_total = (std::min)(b->seconds_total, res.baseline->seconds_total);
   res.baseline = std::move(b);
@@ -492,15 +687,21 @@ parameterize(Intrinsic_triangulation<GeomTraits>& tr, const DistortionEnergy& en
   if (options.common_subdivision || options.compare_baseline)
     input = std::make_shared<const Intrinsic_triangulation<GeomTraits>>(tr);
   if (options.common_subdivision) res.input_triangulation = input;
-  if (options.compare_baseline) internal::run_baseline(*input, energy, options, res);
+  internal::Run_monitor monitor(options);
+  if (options.compare_baseline) internal::run_baseline(*input, energy, options, res, monitor);
   {
     // normal coordinates follow every flip, for the common subdivision
     std::unique_ptr<Normal_coordinates<GeomTraits>> nc;
     if (options.common_subdivision) nc = std::make_unique<Normal_coordinates<GeomTraits>>(tr);
-    internal::run_alternation(tr, energy, std::move(uv), options, res);
-    if (nc && res.triangulation) internal::extract_texture_data(*input, tr, *nc, energy, res);
+    internal::run_alternation(tr, energy, std::move(uv), options, res, monitor);
+    if (nc && res.triangulation) {
+      monitor.report(Progress_phase::Common_subdivision); // (built even when stopped)
+      internal::extract_texture_data(*input, tr, *nc, energy, res);
+    }
   }
-  if (options.compare_baseline) internal::run_baseline(*input, energy, options, res);
+  // (the second baseline run only evens out the page faults: not when stopped)
+  if (options.compare_baseline && monitor.reason == Stop_reason::None)
+    internal::run_baseline(*input, energy, options, res, monitor);
   return res;
 }
 

@@ -76,6 +76,7 @@ class ARAP_local_global {
     if (m_warm) return check_uv(m_tr, m_uv, m_r);
     Optimizer_options quiet = m_options;
     quiet.verbose = false;
+    quiet.iteration_callback = nullptr; // (its iterations are not ARAP's)
     const Optimizer_result c = conformal_map(m_tr, m_uv, quiet);
     if (c.ok() && c.inverted_triangles == 0) return true;
     if (m_options.verbose)
@@ -262,6 +263,8 @@ class ARAP_local_global {
         m_r.converged = stopped = true;
       else if (decrease <= m_options.pause_relative_decrease * std::max(std::abs(E), floor))
         stopped = true; // paused
+      else if (!continue_after_iteration(m_options, m_r.iterations, E, m_r))
+        stopped = true; // asked to stop
     }
     if (m_r.ok() && !stopped) m_r.hit_iteration_cap = true;
     if (m_r.ok()) finish_result(m_energy, m_tr, m_faces, m_uv, m_timer, m_r);

@@ -195,12 +195,15 @@ inline double best_ratio_step(const std::vector<Face_data>& faces, const UV_map&
 /// lambda_1 / nu_1 per step (lambda_1 the minimum ratio, nu_1 the smallest
 /// positive eigenvalue of the pencil with both pins at the origin). The
 /// iterate with the lowest ratio is kept; the iteration stops when the ratio
-/// decreases by less than `tolerance` (relative) or stops decreasing.
+/// decreases by less than `tolerance` (relative) or stops decreasing, or
+/// when `callbacks`' `iteration_callback` (if any), called after each
+/// refinement with the ratio, asks to stop (`r.stopped`).
 /// Returns the number of solves, 0 on failure (`r` says why).
 inline int pinned_conformal_solve(const std::vector<Face_data>& faces,
                                   const std::array<std::size_t, 2>& pins, Linear_solver kind,
                                   int max_refinements, double tolerance, UV_map& uv,
-                                  Optimizer_result& r) {
+                                  Optimizer_result& r,
+                                  const Optimizer_options* callbacks = nullptr) {
   const Conformal_energy energy;
   const std::size_t n2 = 2 * uv.size();
   std::vector<int> free_index(n2, -1);
@@ -284,6 +287,7 @@ inline int pinned_conformal_solve(const std::vector<Face_data>& faces,
     best_ratio = ratio;
     best = uv;
     if (small_step || k >= max_refinements) break;
+    if (callbacks && !continue_after_iteration(*callbacks, solves, ratio, r)) break;
     rhs = rhs0;
     for (std::size_t fi = 0; fi < faces.size(); ++fi) {
       const Face_data& f = faces[fi];
@@ -359,10 +363,10 @@ Optimizer_result conformal_map(const Intrinsic_triangulation<GT>& tr, UV_map& uv
   uv[pins[1]] = Eigen::Vector2d(dist, 0.0);
   const int refinements = explicit_pins ? 0 : internal::conformal_free_boundary_steps;
   const int solves = internal::pinned_conformal_solve(faces, pins, options.linear_solver,
-                                                      refinements, 1e-6, uv, r);
+                                                      refinements, 1e-6, uv, r, &options);
   if (solves > 0) {
     r.iterations = solves;
-    r.converged = true;
+    r.converged = !r.stopped;
     if (options.normalize_conformal_area) {
       const Energy_value e = internal::evaluate_energy(energy, faces, uv);
       const double A = internal::surface_area(faces);

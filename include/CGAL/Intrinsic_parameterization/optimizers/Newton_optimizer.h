@@ -329,7 +329,7 @@ class Projected_newton {
     }
     if (decrease <= m_options.pause_relative_decrease * std::max(std::abs(m_E), m_tiny))
       return false; // paused
-    return true;
+    return continue_after_iteration(m_options, m_r.iterations, m_E, m_r);
   }
 
   void finish() {

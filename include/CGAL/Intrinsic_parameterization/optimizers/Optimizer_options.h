@@ -20,6 +20,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <iosfwd>
 #include <limits>
 #include <memory>
@@ -129,6 +130,15 @@ struct Optimizer_options {
   /// Print one line per iteration to `log` (or `std::cout` when `log` is null).
   bool verbose = false;
   std::ostream* log = nullptr;
+  /// Called after each accepted iteration of the iterative optimizers
+  /// (projected Newton, ARAP local/global, the conformal free-boundary
+  /// refinement) with the number of iterations so far and the energy of the
+  /// current iterate (raw; conformal: divided by the UV area). Returning
+  /// false stops the optimizer there: it returns that iterate, with status
+  /// `OK` and `Optimizer_result::stopped` set (neither converged nor capped).
+  /// Empty (default): never called. `parameterize()` uses it for its
+  /// progress callback and time limit.
+  std::function<bool(int iteration, double energy)> iteration_callback;
 
   /// Fixed-boundary methods (harmonic, Tutte): the boundary is placed on
   /// this circle by arc length, starting at the smallest-index boundary
@@ -328,6 +338,8 @@ struct Optimizer_result {
   bool converged = false;
   /// The iteration cap was reached before convergence.
   bool hit_iteration_cap = false;
+  /// `Optimizer_options::iteration_callback` asked to stop.
+  bool stopped = false;
   /// Wall-clock seconds.
   double seconds = 0;
   /// UV triangles that are not positively oriented at the result (exact test).
@@ -339,6 +351,17 @@ struct Optimizer_result {
 
   bool ok() const { return status == Optimizer_status::OK; }
 };
+
+namespace internal {
+// Calls `o.iteration_callback` (if any) after iteration `iteration` of
+// energy `energy`; false (with `r.stopped` set) when it asks to stop.
+inline bool continue_after_iteration(const Optimizer_options& o, int iteration, double energy,
+                                     Optimizer_result& r) {
+  if (!o.iteration_callback || o.iteration_callback(iteration, energy)) return true;
+  r.stopped = true;
+  return false;
+}
+} // namespace internal
 
 } // namespace Intrinsic_parameterization
 } // namespace CGAL
