@@ -14,6 +14,8 @@
 #ifndef CGAL_INTRINSIC_PARAMETERIZATION_IO_CHECKER_TEXTURE_H
 #define CGAL_INTRINSIC_PARAMETERIZATION_IO_CHECKER_TEXTURE_H
 
+#include <CGAL/Intrinsic_parameterization/IO/file_utils.h>
+
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -203,14 +205,18 @@ inline bool write_checker_png(const std::string& path, int size_px = 1024, int s
 #ifdef CGAL_IP_HAVE_PNG
   const internal::Checker_texture tex(size_px, squares);
   std::vector<unsigned char> row(std::size_t(size_px) * 3);
-  std::FILE* file = std::fopen(path.c_str(), "wb");
+  // (under its temporary name until complete, see file_utils.h)
+  std::FILE* file = std::fopen(internal::temporary_path(path).c_str(), "wb");
   if (!file) return fail("cannot open '" + path + "' for writing: " + std::strerror(errno));
   internal::Png_error_state state;
   state.message[0] = '\0';
   const bool ok = internal::write_png_rgb8(file, tex, row.data(), &state);
   const bool closed = std::fclose(file) == 0;
+  if (!ok || !closed) internal::discard_temporary(path);
   if (!ok) return fail("libpng error while writing '" + path + "': " + state.message);
   if (!closed) return fail("error while closing '" + path + "': " + std::strerror(errno));
+  std::string message;
+  if (!internal::commit_temporary(path, message)) return fail(message);
   return true;
 #else
   return fail("built without libpng: cannot write '" + path +

@@ -199,6 +199,8 @@ void write_chart_result(internal::Json_writer& j, const Result& r) {
   j.member("message", r.message);
   j.member("energy", r.energy);
   j.member("raw_energy", r.raw_energy);
+  j.member("start_raw_energy", r.start_raw_energy);
+  j.member("stopped", r.stopped());
   j.member("inverted_triangles", r.inverted_triangles);
   j.member("flips", r.alternation.total_flips);
   j.member("outer_iterations", r.alternation.iterations.size());

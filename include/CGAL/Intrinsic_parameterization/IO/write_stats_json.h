@@ -39,14 +39,19 @@ struct Run_information {
   double surface_area = 0;
   double seconds_load = 0, seconds_validation = 0, seconds_setup = 0, seconds_export = 0,
          seconds_total = 0;
-  /// "ok" or a failure: see `stats_status()`.
+  /// "ok" or a failure: see `stats_status()`; "running" in the file
+  /// written before the run (`running_stats_json()`).
   std::string status = "ok";
   std::string message;
+  /// With status "stopped": "time limit", "interrupted" (a signal) or
+  /// "requested" (a progress callback); written only then.
+  std::string stop_reason;
 };
 
 /// The status word of stats.json for `result` and, when it was written,
 /// `exported`: "ok", "invalid_input", "invalid_option", "optimizer_failed",
-/// "inverted_result", "baseline_failed" or "export_failed", with its
+/// "inverted_result", "stopped" (time limit or interruption: the best result
+/// so far was written), "baseline_failed" or "export_failed", with its
 /// message in `message`.
 template <class GT>
 std::string stats_status(const Parameterization_result<GT>& result, const Export_report* exported,
@@ -67,6 +72,13 @@ std::string stats_status(const Parameterization_result<GT>& result, const Export
   case Error_code::INVERTED_RESULT:
     message = result.message;
     return "inverted_result";
+  case Error_code::STOPPED:
+    message = result.message;
+    if (exported && !exported->ok) {
+      message = exported->message;
+      return "export_failed";
+    }
+    return "stopped";
   }
   if (result.options.compare_baseline && (!result.baseline || !result.baseline->ok())) {
     message = result.baseline ? result.baseline->message : "the baseline did not run";
@@ -111,6 +123,7 @@ inline void write_run_header(Json_writer& j, const Run_information& info, double
   j.member("tool", info.tool);
   j.member("status", info.status);
   j.member("message", info.message);
+  if (info.status == "stopped") j.member("stop_reason", info.stop_reason);
   j.key("input").begin_object();
   j.member("path", info.input_path);
   j.member("name", std::filesystem::path(info.input_path).filename().string());
@@ -248,6 +261,7 @@ std::string stats_json(const Parameterization_result<GT>& res, const Run_informa
 
   j.member("energy", res.energy);
   j.member("raw_energy", res.raw_energy);
+  j.member("start_raw_energy", res.start_raw_energy);
   j.member("uv_area", res.uv_area);
   j.member("inverted_triangles", res.inverted_triangles);
   j.member("degenerate_uv_triangles", res.degenerate_uv_triangles);
@@ -257,6 +271,7 @@ std::string stats_json(const Parameterization_result<GT>& res, const Run_informa
   j.member("outer", res.alternation.iterations.size());
   j.member("hit_max_outer", res.alternation.hit_max_outer);
   j.member("stopped_by_flip_gain", res.alternation.stopped_by_flip_gain);
+  j.member("stopped", res.alternation.stopped);
   j.end_object();
 
   j.key("flips").begin_object();
@@ -313,8 +328,25 @@ void set_input_information(const Parameterization_result<GT>& result, Run_inform
   info.surface_area = t->total_area();
 }
 
-/// Writes `text` to the file `path`; false with a message naming the file
-/// if it cannot.
+/// The stats.json a program writes before it runs: tool, status "running"
+/// and the input path, so that a run killed before it writes its outcome
+/// does not look like one that never started, nor like a finished one.
+inline std::string running_stats_json(const Run_information& info) {
+  internal::Json_writer j;
+  j.begin_object();
+  j.member("tool", info.tool);
+  j.member("status", "running");
+  j.member("message", "the run has not finished (or was killed)");
+  j.key("input").begin_object();
+  j.member("path", info.input_path);
+  j.member("name", std::filesystem::path(info.input_path).filename().string());
+  j.end_object();
+  j.end_object();
+  return j.str();
+}
+
+/// Writes `text` to the file `path` (under a temporary name, renamed when
+/// complete); false with a message naming the file if it cannot.
 inline bool write_text_file(const std::string& path, const std::string& text, std::string& error) {
   return internal::write_text_file(path, text, error);
 }

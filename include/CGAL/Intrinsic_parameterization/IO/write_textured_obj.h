@@ -266,10 +266,11 @@ bool write_textured_obj(const std::string& dir, const CGAL::Surface_mesh<Point_3
       << "illum 1\n"
       << "map_Kd " << options.texture_filename << "\n";
 
+  // (the material first: the OBJ gets its name last, complete, see file_utils.h)
   std::string message;
-  if (!obj.finish(message)) return fail(message);
   const std::string mtl_path = internal::join_path(dir, mtl_name);
   if (!internal::write_text_file(mtl_path, mtl.str(), message)) return fail(message);
+  if (!obj.finish(message)) return fail(message);
   if (options.write_texture) {
     const std::string png_path = internal::join_path(dir, options.texture_filename);
     if (!write_checker_png(png_path, options.texture_size_px, options.checker_squares, &message))
