@@ -79,6 +79,7 @@ def parameterize(
     allow_degenerate: bool = False,
     common_subdivision: bool = True,
     progress: Optional[Callable[[Dict[str, Any]], None]] = None,
+    time_limit: float = 0.0,
 ) -> Result: ...
 def write_parameterization(result: Result, directory: str) -> Dict[str, Any]: ...
 
@@ -120,5 +121,6 @@ def parameterize_atlas(
     max_iterations: Optional[int] = None,
     tolerance: Optional[float] = None,
     allow_degenerate: bool = False,
+    time_limit: float = 0.0,
 ) -> Atlas: ...
 def write_atlas(atlas: Atlas, directory: str) -> Dict[str, Any]: ...

@@ -7,9 +7,10 @@
 // run is the command-line tool's (same option mapping, same
 // parameterize(Intrinsic_triangulation&, ...) call), and it runs on a worker
 // thread while the calling thread, without the GIL, polls for signals and
-// progress every 100 ms. Stopping (Ctrl-C, a raising progress callback)
-// relies on the optimizers' log stream, the only hook the public API has: the
-// run stops at the optimizer's next log line (see stop_granularity below).
+// progress every 100 ms. Stopping (Ctrl-C, a raising progress callback,
+// time_limit) goes through the library's progress callback and time limit
+// (Parameterization_options::progress, time_limit_seconds): the run stops at
+// its next check with the best result so far (see stop_granularity below).
 
 #include <CGAL/Intrinsic_parameterization/Atlas.h>
 #include <CGAL/Intrinsic_parameterization/IO/read_mesh.h>
@@ -60,12 +61,15 @@ typedef std::chrono::steady_clock Clock;
 typedef std::vector<std::array<std::int64_t, 3>> Face_array;
 
 const char* const stop_granularity =
-    "Stopping takes effect at the optimizer's next log line: after each Newton "
-    "(symmetric_dirichlet) or local-global (arap) iteration, after each linear solve "
-    "(harmonic, conformal). Flip passes, the initial Delaunay flips and the common "
-    "subdivision are not interruptible; when the run has not stopped 1 s after the "
-    "request, it is abandoned on its worker thread (which finishes in the background "
-    "and frees its data) and the exception is raised anyway.";
+    "Stopping (Ctrl-C, a raising progress callback, time_limit) takes effect at the "
+    "library's next progress check: after each Newton (symmetric_dirichlet) or "
+    "local-global (arap) iteration, each conformal refinement solve, each flip pass. "
+    "A single linear solve (harmonic), a flip pass, the initial Delaunay flips and the "
+    "common subdivision are not interruptible; when the run has not stopped 1 s after a "
+    "Ctrl-C or a raising callback, it is abandoned on its worker thread (which finishes "
+    "in the background and frees its data) and the exception is raised anyway. "
+    "time_limit returns the best result so far, with status 'stopped'. Runs are "
+    "deterministic only without a time limit.";
 
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -213,18 +217,18 @@ py::tuple read_mesh(const std::string& path, bool return_index, bool strict, boo
 
 // ---------------------------------------------------------------- progress and stop
 
-struct Stop_requested {};
-
-// The optimizers' log (Optimizer_options::log): counts lines for the
-// progress callback and throws Stop_requested at the next write once a stop
-// was requested (the ostream rethrows it: exceptions(badbit)).
-class Progress_log : public std::streambuf {
+// What the worker's run last reported through the library's progress
+// callback (`Parameterization_options::progress`), for the calling thread;
+// `stop` makes the callback ask the run to stop (it then ends at its next
+// check with the best result so far).
+class Progress_state {
  public:
   std::atomic<bool> stop{false};
 
   struct Snapshot {
-    std::size_t iterations = 0, steps = 0;
-    std::string last_line;
+    IP::Progress progress;
+    std::size_t iterations = 0, steps = 0; // optimizer iterations, outer iterations
+    std::string message;
   };
   Snapshot snapshot(bool& changed) {
     std::lock_guard<std::mutex> lock(m_mutex);
@@ -232,35 +236,22 @@ class Progress_log : public std::streambuf {
     m_changed = false;
     return m_snapshot;
   }
-
- protected:
-  int overflow(int c) override {
-    if (c != traits_type::eof()) put(char(c));
-    return traits_type::not_eof(c);
-  }
-  std::streamsize xsputn(const char* s, std::streamsize n) override {
-    for (std::streamsize i = 0; i < n; ++i)
-      put(s[i]);
-    return n;
+  // The callback (called on the worker thread).
+  bool report(const IP::Progress& p) {
+    {
+      std::lock_guard<std::mutex> lock(m_mutex);
+      if (p.phase == IP::Progress_phase::Optimization) ++m_snapshot.iterations;
+      if (p.phase == IP::Progress_phase::Flips) ++m_snapshot.steps;
+      m_snapshot.progress = p;
+      m_snapshot.message = std::string(IP::progress_phase_name(p.phase)) + ", outer iteration " +
+                           std::to_string(p.outer_iteration + 1) + ", energy " +
+                           std::to_string(p.energy) + ", " + std::to_string(p.flips) + " flips";
+      m_changed = true;
+    }
+    return !stop.load(std::memory_order_relaxed);
   }
 
  private:
-  void put(char c) {
-    if (stop.load(std::memory_order_relaxed)) throw Stop_requested();
-    if (c != '\n') {
-      m_line += c;
-      return;
-    }
-    std::lock_guard<std::mutex> lock(m_mutex);
-    if (m_line.compare(0, 12, "  iteration ") == 0)
-      ++m_snapshot.iterations;
-    else
-      ++m_snapshot.steps;
-    m_snapshot.last_line.swap(m_line);
-    m_line.clear();
-    m_changed = true;
-  }
-  std::string m_line;
   std::mutex m_mutex;
   Snapshot m_snapshot;
   bool m_changed = false;
@@ -289,13 +280,11 @@ struct Run {
   IP::Parameterization_options options;
   bool allow_degenerate = false;
 
-  Progress_log log_buffer;
-  std::ostream log{&log_buffer};
+  Progress_state progress_state;
   Result result;
   IP::IO::Run_information info;
   std::string input_error; ///< refused mesh (ValueError)
   std::string exception;   ///< a C++ exception (RuntimeError)
-  bool stopped = false;
   double seconds_call = 0; ///< the parameterize() call alone
 
   std::mutex mutex;
@@ -332,8 +321,7 @@ struct Run {
         if (!tr.is_valid()) {
           input_error = tr.error();
         } else {
-          log.exceptions(std::ios::badbit);
-          options.optimizer.set_verbose(true, &log);
+          options.set_progress([this](const IP::Progress& p) { return progress_state.report(p); });
           switch (energy) {
           case Energy_kind::Harmonic:
             parameterize<IP::Harmonic_energy>(tr);
@@ -348,14 +336,12 @@ struct Run {
             parameterize<IP::ARAP_energy>(tr);
             break;
           }
-          // the options as the caller gave them (no log stream left behind)
-          result.options.optimizer.set_verbose(false, nullptr);
+          // the options as the caller gave them (no callback left behind)
+          result.options.progress = nullptr;
           IP::IO::set_input_information(result, info);
         }
       }
       info.seconds_total = seconds_since(start);
-    } catch (const Stop_requested&) {
-      stopped = true;
     } catch (const std::exception& e) {
       exception = e.what();
     } catch (...) {
@@ -372,12 +358,19 @@ struct Run {
   }
 };
 
-py::dict progress_info(const Progress_log::Snapshot& s, double seconds) {
+py::dict progress_info(const Progress_state::Snapshot& s, double seconds) {
   py::dict d;
   d["seconds"] = seconds;
   d["position_iterations"] = s.iterations;
   d["position_steps"] = s.steps;
-  d["message"] = s.last_line;
+  d["message"] = s.message;
+  d["phase"] = IP::progress_phase_name(s.progress.phase);
+  d["outer_iteration"] = s.progress.outer_iteration;
+  d["inner_iteration"] = s.progress.inner_iteration;
+  d["energy"] = s.progress.energy;
+  d["flips"] = s.progress.flips;
+  d["chart"] = s.progress.chart;
+  d["charts"] = s.progress.charts;
   return d;
 }
 
@@ -399,7 +392,7 @@ void run_on_worker(const std::shared_ptr<Run>& run, const py::object& progress) 
       break;
     }
     bool changed = false;
-    const Progress_log::Snapshot s = run->log_buffer.snapshot(changed);
+    const Progress_state::Snapshot s = run->progress_state.snapshot(changed);
     if (!progress.is_none() && changed) {
       try {
         progress(progress_info(s, seconds_since(start)));
@@ -413,7 +406,7 @@ void run_on_worker(const std::shared_ptr<Run>& run, const py::object& progress) 
     worker.join();
     return;
   }
-  run->log_buffer.stop = true;
+  run->progress_state.stop = true;
   bool finished;
   {
     py::gil_scoped_release release;
@@ -422,7 +415,7 @@ void run_on_worker(const std::shared_ptr<Run>& run, const py::object& progress) 
   if (finished)
     worker.join();
   else
-    worker.detach(); // it owns `run` and ends at its next log line or when done
+    worker.detach(); // it owns `run` and ends at its next progress check or when done
   throw std::move(*error);
 }
 
@@ -688,17 +681,19 @@ Py_result parameterize(const py::handle& V, const py::handle& F, const std::stri
                        const py::object& max_outer, const py::object& min_flip_gain,
                        bool compare_baseline, const py::object& max_iterations,
                        const py::object& tolerance, bool allow_degenerate, bool common_subdivision,
-                       const py::object& progress) {
+                       const py::object& progress, double time_limit) {
   auto run = std::make_shared<Run>();
   run->energy = parse_energy(energy);
   run->options = make_options(flips, init, order, seed, flip_every, first_flip_decrease,
                               warm_flip_every, max_outer, min_flip_gain, compare_baseline,
                               max_iterations, tolerance, allow_degenerate, common_subdivision);
+  if (!(time_limit >= 0) || !std::isfinite(time_limit))
+    throw py::value_error("time_limit must be finite and >= 0 (0: none)");
+  run->options.set_time_limit(time_limit);
   run->allow_degenerate = allow_degenerate;
   run->points = points_from(V);
   run->faces = faces_from(F);
   run_on_worker(run, progress);
-  if (run->stopped) throw std::runtime_error("the run was stopped");
   if (!run->exception.empty()) throw std::runtime_error(run->exception);
   if (!run->input_error.empty()) throw py::value_error(run->input_error);
   const Result& res = run->result;
@@ -732,7 +727,7 @@ void atlas_of(const Mesh& mesh, const IP::Atlas_options& options, const std::vec
 Py_atlas parameterize_atlas(const py::handle& V, const py::handle& F, const std::string& energy,
                             const py::object& seams, bool flips, double gutter_px, int texture_size,
                             bool fit_unit_square, const py::object& max_iterations,
-                            const py::object& tolerance, bool allow_degenerate) {
+                            const py::object& tolerance, bool allow_degenerate, double time_limit) {
   const Energy_kind kind = parse_energy(energy);
   const std::vector<Soup_point> points = points_from(V);
   const Face_array faces = faces_from(F);
@@ -746,6 +741,9 @@ Py_atlas parameterize_atlas(const py::handle& V, const py::handle& F, const std:
   options.gutter_px = gutter_px;
   options.texture_size_px = texture_size;
   options.fit_unit_square = fit_unit_square;
+  if (!(time_limit >= 0) || !std::isfinite(time_limit))
+    throw py::value_error("time_limit must be finite and >= 0 (0: none)");
+  options.parameterization.set_time_limit(time_limit);
   std::vector<std::vector<std::size_t>> polygons(faces.size());
   for (std::size_t f = 0; f < faces.size(); ++f)
     polygons[f].assign(faces[f].begin(), faces[f].end());
@@ -802,7 +800,7 @@ py::list atlas_charts(const Py_atlas& a) {
     py::dict d;
     d["component"] = c.chart.component;
     d["packed"] = c.packed;
-    d["status"] = c.packed ? "ok" : "failed";
+    d["status"] = !c.packed ? "failed" : c.result.stopped() ? "stopped" : "ok";
     d["message"] = c.packed ? c.result.message : c.error;
     d["energy"] = c.result.energy;
     d["flips"] = c.result.alternation.total_flips;
@@ -1013,9 +1011,9 @@ Arrays are built on each access.)doc")
       py::arg("min_flip_gain") = py::none(), py::arg("compare_baseline") = false,
       py::arg("max_iterations") = py::none(), py::arg("tolerance") = py::none(),
       py::arg("allow_degenerate") = false, py::arg("common_subdivision") = true,
-      py::arg("progress") = py::none(),
+      py::arg("progress") = py::none(), py::arg("time_limit") = 0.0,
       (std::string(
-           R"doc(parameterize(V, F, energy="symmetric_dirichlet", flips=True, init=None, order="queue", seed=None, flip_every=None, first_flip_decrease=None, warm_flip_every=None, max_outer=None, min_flip_gain=None, compare_baseline=False, max_iterations=None, tolerance=None, allow_degenerate=False, common_subdivision=True, progress=None) -> Result
+           R"doc(parameterize(V, F, energy="symmetric_dirichlet", flips=True, init=None, order="queue", seed=None, flip_every=None, first_flip_decrease=None, warm_flip_every=None, max_outer=None, min_flip_gain=None, compare_baseline=False, max_iterations=None, tolerance=None, allow_degenerate=False, common_subdivision=True, progress=None, time_limit=0.0) -> Result
 
 Parameterizes the disk-topology triangle mesh (V, F) for `energy`
 ("harmonic", "conformal", "symmetric_dirichlet", "arap"), alternating UV
@@ -1042,10 +1040,14 @@ negative index, NaN coordinate, non-manifold, not a disk, isolated vertex,
 
 The GIL is released during the computation, which runs on a worker thread.
 progress, if given, is called from the calling thread at most every 0.1 s
-when the optimizer reported something, with a dict: seconds,
-position_iterations, position_steps, message (the optimizer's last log
-line). Ctrl-C raises KeyboardInterrupt, and an exception raised by progress
-propagates, after stopping the run. )doc") +
+when the run reported something, with a dict: seconds, phase
+("initialization", "optimization", "flips", "common subdivision",
+"baseline"), outer_iteration, inner_iteration, energy (raw), flips, chart,
+charts, position_iterations (optimizer iterations so far), position_steps
+(flip passes so far), message (the same in words). Ctrl-C raises
+KeyboardInterrupt, and an exception raised by progress propagates, after
+stopping the run. time_limit > 0 (seconds): the run stops cleanly once it is
+reached and returns the best result so far, status "stopped". )doc") +
        stop_granularity)
           .c_str());
 
@@ -1091,7 +1093,8 @@ stats: the same dictionary as the atlas's stats.json.)doc")
       py::arg("flips") = true, py::arg("gutter_px") = 2.0, py::arg("texture_size") = 1024,
       py::arg("fit_unit_square") = true, py::arg("max_iterations") = py::none(),
       py::arg("tolerance") = py::none(), py::arg("allow_degenerate") = false,
-      R"doc(parameterize_atlas(V, F, energy="symmetric_dirichlet", seams=None, flips=True, gutter_px=2.0, texture_size=1024, fit_unit_square=True, max_iterations=None, tolerance=None, allow_degenerate=False) -> Atlas
+      py::arg("time_limit") = 0.0,
+      R"doc(parameterize_atlas(V, F, energy="symmetric_dirichlet", seams=None, flips=True, gutter_px=2.0, texture_size=1024, fit_unit_square=True, max_iterations=None, tolerance=None, allow_degenerate=False, time_limit=0.0) -> Atlas
 
 Parameterizes any orientable 2-manifold triangle mesh (V, F) (closed, with
 holes or handles, several components) as a texture atlas: each component is
@@ -1103,7 +1106,10 @@ charts are packed into [0,1]^2 at one texel density with a gutter of
 refuses, seams that are not edges, or seams that leave a chart that is not
 a disk (the message names the chart and its topology); a chart whose
 optimization fails is reported in `charts` and the others are packed
-(Atlas.ok False). The GIL is released; the run is not interruptible.)doc");
+(Atlas.ok False). time_limit > 0 (seconds, for the whole atlas) stops the
+charts cleanly once reached: every chart still gets a valid map (those after
+the limit stop at their first check), status "stopped". The GIL is
+released; the run is not interruptible by Ctrl-C.)doc");
 
   m.def("write_atlas", &write_atlas, py::arg("atlas"), py::arg("directory"),
         R"doc(write_atlas(atlas, directory) -> dict

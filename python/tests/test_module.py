@@ -355,6 +355,32 @@ def test_progress_exception_stops_the_run():
         ip.parameterize(V, F, energy="arap", progress=progress)
 
 
+def test_time_limit_returns_the_best_result_so_far():
+    V, F = large_grid(100)
+    res = ip.parameterize(V, F, energy="symmetric_dirichlet", time_limit=1e-9)
+    assert res.status == "stopped"
+    s = res.stats
+    assert s["iterations"]["stopped"] and s["raw_energy"] <= s["start_raw_energy"]
+    assert res.inverted_triangles == 0 and np.all(np.isfinite(res.uv))
+    assert res.subdivision is not None
+    for bad in (-1.0, float("nan")):
+        with pytest.raises(ValueError, match="time_limit"):
+            ip.parameterize(V, F, time_limit=bad)
+    a = ip.parameterize_atlas(V, F, time_limit=1e-9)
+    assert a.charts and all(c["status"] == "stopped" for c in a.charts)
+
+
+def test_progress_reports_phase_energy_and_flips():
+    V, F = large_grid(60)
+    calls = []
+    res = ip.parameterize(V, F, energy="arap", progress=calls.append)
+    assert res.status == "ok" and calls
+    for c in calls:
+        assert c["phase"] in ("initialization", "optimization", "flips", "common subdivision")
+        assert c["charts"] == 1 and c["chart"] == 0 and c["flips"] >= 0
+    assert calls[-1]["flips"] <= res.stats["flips"]["total"]
+
+
 def test_docstrings():
     for f in (ip.read_mesh, ip.parameterize, ip.write_parameterization, ip.Result,
               ip.parameterize_atlas, ip.write_atlas, ip.Atlas):
