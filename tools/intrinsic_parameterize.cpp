@@ -12,7 +12,18 @@
 //
 // Exit status: 0 success; 1 bad input mesh (the message names the element),
 // optimizer failure, a result violating the energy's guarantee, or an output
-// that cannot be written; 2 bad usage.
+// that cannot be written; 2 bad usage; 3 an atlas of which some charts
+// failed (the others were written); 4 stopped by --time-limit or by SIGINT /
+// SIGTERM (Ctrl-C): the best result so far was written and stats.json says
+// "stopped" with its reason (a second signal aborts at once, writing
+// nothing more).
+//
+// Batch guarantees: outputs of an earlier run in DIR are removed first;
+// stats.json is written with status "running" before the optimization and
+// with the outcome last; every file is written under a temporary name and
+// renamed when complete (IO/file_utils.h). Runs longer than about a second
+// report their progress on stderr (one updating line on a terminal, at most
+// a line a second otherwise; --quiet silences it).
 
 #include "keep_freed_memory.h"
 
@@ -21,6 +32,7 @@
 #include <CGAL/Intrinsic_parameterization/IO/write_parameterization.h>
 #include <CGAL/Intrinsic_parameterization/IO/write_stats_json.h>
 
+#include <CGAL/Intrinsic_parameterization/IO/file_utils.h>
 #include <CGAL/Intrinsic_parameterization/IO/read_mesh.h>
 #include <CGAL/Intrinsic_parameterization/energies/ARAP_energy.h>
 #include <CGAL/Intrinsic_parameterization/energies/Conformal_energy.h>
@@ -34,9 +46,14 @@
 
 #include <boost/program_options.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -61,6 +78,7 @@ typedef std::chrono::steady_clock Clock;
 const int EXIT_BAD_INPUT = 1;
 const int EXIT_USAGE = 2;
 const int EXIT_PARTIAL = 3; ///< an atlas with some charts failed: the others were written
+const int EXIT_STOPPED = 4; ///< --time-limit or SIGINT/SIGTERM: the best result so far was written
 
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -90,6 +108,7 @@ struct Cli_options {
   bool cut = true;                  ///< --cut auto (default) or none
   std::string seams_path;           ///< --seams FILE
   bool fit_unit_square = true;      ///< --uv-scale fit (default) or raw (atlas mode)
+  double time_limit = 0;            ///< --time-limit SECONDS (0: none)
   std::vector<std::string> ignored; ///< flip options given with --no-flips
 };
 
@@ -196,7 +215,11 @@ po::options_description visible_options() {
     ("allow-degenerate", "accept exactly degenerate input triangles (they contribute 0)")
     ("strict", "do not repair the input (no triangulation of polygons, no dropping of "
                "isolated vertices)")
-    ("quiet,q", "print nothing on success (errors still go to stderr)");
+    ("time-limit", po::value<std::string>()->value_name("SECONDS"),
+     "stop after about SECONDS (0 = no limit, the default) and write the best result so far "
+     "(exit status 4, stats.json status \"stopped\"); SIGINT (Ctrl-C) and SIGTERM stop the "
+     "same way. Results are deterministic only without a time limit")
+    ("quiet,q", "print nothing on success, no progress (errors still go to stderr)");
   // clang-format on
   return d;
 }
@@ -210,7 +233,10 @@ void print_help(std::ostream& os) {
         "  layout.svg                   the UV layout shaded by distortion\n"
         "  stats.json                   energies, iterations, flips, timings\n\n"
      << visible_options()
-     << "\nExit status: 0 success, 1 bad input or failed optimization, 2 bad usage.\n";
+     << "\nRuns longer than about a second report their progress on stderr.\n"
+        "Exit status: 0 success, 1 bad input or failed optimization, 2 bad usage,\n"
+        "3 partial atlas (some charts failed, the others were written), 4 stopped by\n"
+        "--time-limit or SIGINT/SIGTERM (the best result so far was written).\n";
 }
 
 Cli_options parse_command_line(int argc, char** argv, bool& help) {
@@ -311,7 +337,96 @@ Cli_options parse_command_line(int argc, char** argv, bool& help) {
   o.allow_degenerate = vm.count("allow-degenerate") > 0;
   o.strict = vm.count("strict") > 0;
   o.quiet = vm.count("quiet") > 0;
+  if (vm.count("time-limit"))
+    o.time_limit = parse_nonnegative("time-limit", vm["time-limit"].as<std::string>());
   return o;
+}
+
+// ---------------------------------------------------------------- progress and signals
+
+// Set by SIGINT / SIGTERM, read by the progress callback: the run then stops
+// as with a time limit. A second signal exits at once.
+std::atomic<int> g_stop_signal(0);
+static_assert(std::atomic<int>::is_always_lock_free, "a signal handler needs a lock-free atomic");
+
+extern "C" void on_stop_signal(int sig) {
+  if (g_stop_signal.exchange(sig) != 0) _exit(128 + sig); // (async-signal-safe)
+}
+
+void install_stop_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+// The progress callback of the tool: prints nothing during the first second
+// of the run, then the phase, chart, outer iteration, energy, flips and
+// time, as one line rewritten in place (carriage return) when stderr is a
+// terminal, else as plain lines at most once a second. Returns false
+// (stop) once a signal arrived.
+class Progress_printer {
+ public:
+  Progress_printer(bool quiet, Clock::time_point start)
+      : m_quiet(quiet), m_tty(isatty(STDERR_FILENO) != 0), m_start(start) {}
+  ~Progress_printer() { end_line(); }
+
+  bool operator()(const IP::Progress& p) {
+    if (!m_quiet) print(p);
+    return g_stop_signal.load() == 0;
+  }
+  // Ends the updating line, before other output to stderr or stdout.
+  void end_line() {
+    if (m_open) std::fputc('\n', stderr);
+    m_open = false;
+  }
+
+ private:
+  void print(const IP::Progress& p) {
+    const double t = seconds_since(m_start);
+    if (t < 1.0 || t - m_last < (m_tty ? 0.1 : 1.0)) return;
+    m_last = t;
+    char line[256];
+    int n = std::snprintf(line, sizeof line, "progress: %s", IP::progress_phase_name(p.phase));
+    auto add = [&](const char* fmt, auto... x) {
+      if (n >= 0 && n < int(sizeof line)) n += std::snprintf(line + n, sizeof line - n, fmt, x...);
+    };
+    if (p.charts > 1) add(", chart %zu of %zu", p.chart + 1, p.charts);
+    add(", outer iteration %zu", p.outer_iteration + 1);
+    if (p.phase == IP::Progress_phase::Optimization) add(" (inner %d)", p.inner_iteration);
+    if (std::isfinite(p.energy)) add(", energy %.10g", p.energy);
+    add(", %zu flips, %.1f s", p.flips, t);
+    if (m_tty) {
+      std::fprintf(stderr, "\r%s\033[K", line);
+      m_open = true;
+    } else {
+      std::fprintf(stderr, "%s\n", line);
+    }
+    std::fflush(stderr);
+  }
+
+  bool m_quiet, m_tty;
+  Clock::time_point m_start;
+  double m_last = -1e300;
+  bool m_open = false;
+};
+
+// The stop reason of stats.json: a signal shows as "interrupted".
+std::string stop_reason_word(IP::Stop_reason r) {
+  if (r == IP::Stop_reason::Time_limit) return "time limit";
+  return g_stop_signal.load() != 0 ? "interrupted" : IP::stop_reason_name(r);
+}
+
+// Removes what an earlier run left in DIR (nothing if DIR does not exist).
+bool remove_stale_outputs(const std::string& dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return true;
+  std::string error;
+  if (IP::IO::remove_outputs(dir, error)) return true;
+  std::cerr << "error: " << error << "\n";
+  return false;
 }
 
 // ---------------------------------------------------------------- running
@@ -420,12 +535,36 @@ void print_summary(const Cli_options& cli, const Result& res, const IP::IO::Expo
   std::cout << os.str() << std::endl;
 }
 
+// The progress callback and the time limit (counted from the start of the
+// run: what is left of it) of the tool's options.
+void set_progress_and_time_limit(const Cli_options& cli, Clock::time_point start,
+                                 Progress_printer& printer, IP::Parameterization_options& o) {
+  o.set_progress([&printer](const IP::Progress& p) { return printer(p); });
+  if (cli.time_limit > 0) o.set_time_limit((std::max)(cli.time_limit - seconds_since(start), 1e-9));
+}
+
+// stats.json with status "running", before the optimization.
+bool write_running_stats(const Cli_options& cli) {
+  IP::IO::Run_information info;
+  info.input_path = cli.mesh_path;
+  std::string error;
+  if (IP::IO::write_text_file((std::filesystem::path(cli.output_dir) / "stats.json").string(),
+                              IP::IO::running_stats_json(info), error))
+    return true;
+  std::cerr << "error: " << error << "\n";
+  return false;
+}
+
 template <class Energy>
 int run(Run_context& ctx) {
   const Cli_options& cli = ctx.cli;
-  const IP::Parameterization_options opt = make_options(cli);
+  IP::Parameterization_options opt = make_options(cli);
+  Progress_printer printer(cli.quiet, ctx.start);
+  set_progress_and_time_limit(cli, ctx.start, printer, opt);
+  if (!write_running_stats(cli)) return EXIT_BAD_INPUT;
   Triangulation tr = ctx.input;
   const Result res = IP::parameterize(tr, Energy(), IP::UV_map(), opt);
+  printer.end_line();
   IP::IO::Run_information info = run_information(ctx);
   const std::string stats_path = (std::filesystem::path(cli.output_dir) / "stats.json").string();
   std::string error;
@@ -449,6 +588,12 @@ int run(Run_context& ctx) {
   info.seconds_export = seconds_since(t_export);
   info.seconds_total = seconds_since(ctx.start);
   info.status = IP::IO::stats_status(res, &rep, info.message);
+  if (res.stopped()) {
+    info.stop_reason = stop_reason_word(res.stop_reason);
+    std::cerr << "stopped (" << info.stop_reason << ") after " << res.alternation.iterations.size()
+              << " outer iteration(s) and " << res.position_iterations
+              << " position iteration(s): the best result so far is written, not converged\n";
+  }
 
   if (res.code == IP::Error_code::INVERTED_RESULT)
     std::cerr << "error: the " << Energy::name() << " result has " << res.message
@@ -465,6 +610,7 @@ int run(Run_context& ctx) {
     return EXIT_BAD_INPUT;
   }
   if (!cli.quiet) print_summary(cli, res, rep, info.seconds_total);
+  if (info.status == "stopped") return EXIT_STOPPED;
   return info.status == "ok" ? EXIT_SUCCESS : EXIT_BAD_INPUT;
 }
 
@@ -552,6 +698,8 @@ int run_atlas(const Atlas_context& ctx) {
   options.parameterization = make_options(cli);
   options.parameterization.set_compare_baseline(false);
   options.fit_unit_square = cli.fit_unit_square;
+  Progress_printer printer(cli.quiet, ctx.start);
+  set_progress_and_time_limit(cli, ctx.start, printer, options.parameterization);
   std::vector<bool> seams;
   if (!cli.seams_path.empty()) {
     std::string error;
@@ -560,17 +708,22 @@ int run_atlas(const Atlas_context& ctx) {
       return EXIT_BAD_INPUT;
     }
   }
-  const auto atlas = IP::parameterize_atlas(ctx.mesh, Energy(), options,
-                                            cli.seams_path.empty() ? nullptr : &seams);
-  if (atlas.charts.empty() || atlas.failed_charts() == atlas.charts.size()) {
-    // refused (seams that leave a non-disk) or every chart failed: nothing written
-    print_input_error(cli.mesh_path, "ATLAS", atlas.message);
-    return EXIT_BAD_INPUT;
-  }
   std::error_code ec;
   std::filesystem::create_directories(cli.output_dir, ec);
   if (ec || !std::filesystem::is_directory(cli.output_dir)) {
     std::cerr << "error: cannot create the output directory '" << cli.output_dir << "'\n";
+    return EXIT_BAD_INPUT;
+  }
+  if (!write_running_stats(cli)) return EXIT_BAD_INPUT;
+  const auto atlas = IP::parameterize_atlas(ctx.mesh, Energy(), options,
+                                            cli.seams_path.empty() ? nullptr : &seams);
+  printer.end_line();
+  if (atlas.charts.empty() || atlas.failed_charts() == atlas.charts.size()) {
+    // refused (seams that leave a non-disk) or every chart failed: nothing
+    // written (the "running" stats.json removed)
+    std::string ignored;
+    IP::IO::remove_outputs(cli.output_dir, ignored);
+    print_input_error(cli.mesh_path, "ATLAS", atlas.message);
     return EXIT_BAD_INPUT;
   }
   const auto t = Clock::now();
@@ -589,6 +742,12 @@ int run_atlas(const Atlas_context& ctx) {
     message = error;
     code = EXIT_BAD_INPUT;
     std::cerr << "error: " << error << "\n";
+  } else if (atlas.stop_reason != IP::Stop_reason::None) {
+    status = "stopped";
+    message = "stopped before convergence; the best result so far was written" +
+              (atlas.ok ? std::string() : " (" + atlas.message + ")");
+    code = EXIT_STOPPED;
+    std::cerr << "stopped (" << stop_reason_word(atlas.stop_reason) << "): " << message << "\n";
   } else if (!atlas.ok) {
     status = "partial";
     message = atlas.message;
@@ -613,6 +772,7 @@ int run_atlas(const Atlas_context& ctx) {
   info.seconds_total = seconds_since(ctx.start);
   info.status = status;
   info.message = message;
+  if (status == "stopped") info.stop_reason = stop_reason_word(atlas.stop_reason);
   if (!IP::IO::write_text_file((std::filesystem::path(cli.output_dir) / "stats.json").string(),
                                IP::IO::atlas_stats_json(atlas, Energy::name(),
                                                         Energy::report_divided_by_uv_area, info,
@@ -683,9 +843,12 @@ int main(int argc, char** argv) {
               << "Try 'intrinsic_parameterize --help'.\n";
     return EXIT_USAGE;
   }
+  install_stop_signals();
 
   try {
     const Clock::time_point start = Clock::now();
+    // a failed or stopped run must not leave another run's outputs beside it
+    if (!remove_stale_outputs(cli.output_dir)) return EXIT_BAD_INPUT;
     IP::Validation_options vopt;
     vopt.allow_degenerate_faces = cli.allow_degenerate;
     vopt.strict = cli.strict;

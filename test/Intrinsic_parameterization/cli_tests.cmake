@@ -235,3 +235,21 @@ ip_cli_check(arap_init_delaunay
              ARGS ${_ip_cli_mesh} --energy arap --init delaunay --max-iterations 200
                   --tolerance 1e-8 --quiet)
 
+
+# Stop, time limit, signals and batch guarantees (check_cli_stop.py): a tiny
+# --time-limit stops with exit 4 and a valid result; outputs of an earlier
+# run are removed before a failing run; no temporary file is left; SIGINT
+# and SIGTERM, sent once the tool reports progress, stop it the same way.
+foreach(check time_limit stale no_temp sigint)
+  set(mesh ${_ip_cli_mesh})
+  if(check STREQUAL "sigint")
+    # long enough that its progress line (after 1 s) comes well before its end
+    set(mesh ${CMAKE_CURRENT_LIST_DIR}/data/closed/cgal_bear.off)
+  endif()
+  add_test(NAME cli_stop_${check}
+           COMMAND ${_ip_cli_python} ${CMAKE_CURRENT_LIST_DIR}/check_cli_stop.py
+                   --tool $<TARGET_FILE:intrinsic_parameterize> --evaluator ${_ip_cli_uv_energy}
+                   --mesh ${mesh} --bad ${_ip_cli_bad}/invalid_face_index.off
+                   --output ${_ip_cli_out}/stop_${check} ${check})
+  set_tests_properties(cli_stop_${check} PROPERTIES LABELS "cli")
+endforeach()
