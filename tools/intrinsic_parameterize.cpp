@@ -709,6 +709,7 @@ int run_atlas(const Atlas_context& ctx) {
     }
   }
   std::error_code ec;
+  const bool created = !std::filesystem::exists(cli.output_dir, ec);
   std::filesystem::create_directories(cli.output_dir, ec);
   if (ec || !std::filesystem::is_directory(cli.output_dir)) {
     std::cerr << "error: cannot create the output directory '" << cli.output_dir << "'\n";
@@ -723,6 +724,7 @@ int run_atlas(const Atlas_context& ctx) {
     // written (the "running" stats.json removed)
     std::string ignored;
     IP::IO::remove_outputs(cli.output_dir, ignored);
+    if (created) std::filesystem::remove(cli.output_dir, ec); // (only if empty)
     print_input_error(cli.mesh_path, "ATLAS", atlas.message);
     return EXIT_BAD_INPUT;
   }
