@@ -5,5 +5,6 @@ foreach(src ${IP_BENCHMARKS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE ip_internal_flags Boost::program_options)
-  target_compile_definitions(${name} PRIVATE IP_SHARED_MESHES="${IP_SHARED_MESHES}")
+  target_compile_definitions(${name} PRIVATE IP_SHARED_MESHES="${IP_SHARED_MESHES}"
+                             IP_REPO_MESHES="${PROJECT_SOURCE_DIR}/test/Intrinsic_parameterization/data/meshes")
 endforeach()
