@@ -645,6 +645,10 @@ void run_baseline(const Intrinsic_triangulation<GeomTraits>& input, const Distor
   monitor.baseline = true;
   run_alternation(tb, energy, UV_map(), b->options, *b, monitor);
   monitor.baseline = false;
+  if (b->stopped() && res.baseline && res.baseline->ok()) { // (keep the complete first run)
+    res.seconds_baseline += seconds_since(t0);
+    return;
+  }
   if (res.baseline && res.baseline->ok() && b->ok())
     b->seconds_total = (std::min)(b->seconds_total, res.baseline->seconds_total);
   res.baseline = std::move(b);
