@@ -371,9 +371,10 @@ def test_time_limit_returns_the_best_result_so_far():
 
 
 def test_progress_reports_phase_energy_and_flips():
-    V, F = large_grid(60)
+    # (the size of test_gil_is_released: long enough for the 0.1 s polling)
+    V, F = large_grid()
     calls = []
-    res = ip.parameterize(V, F, energy="arap", progress=calls.append)
+    res = ip.parameterize(V, F, progress=calls.append)
     assert res.status == "ok" and calls
     for c in calls:
         assert c["phase"] in ("initialization", "optimization", "flips", "common subdivision")
