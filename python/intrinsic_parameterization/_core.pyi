@@ -80,6 +80,7 @@ def parameterize(
     common_subdivision: bool = True,
     progress: Optional[Callable[[Dict[str, Any]], None]] = None,
     injective: Optional[bool] = None,
+    time_limit: float = 0.0,
 ) -> Result: ...
 def write_parameterization(result: Result, directory: str, uv_scale: str = ...) -> Dict[str, Any]: ...
 
@@ -121,5 +122,6 @@ def parameterize_atlas(
     max_iterations: Optional[int] = None,
     tolerance: Optional[float] = None,
     allow_degenerate: bool = False,
+    time_limit: float = 0.0,
 ) -> Atlas: ...
 def write_atlas(atlas: Atlas, directory: str) -> Dict[str, Any]: ...

@@ -262,6 +262,8 @@ void write_chart_result(internal::Json_writer& j, const Result& r) {
   j.member("message", r.message);
   j.member("energy", r.energy);
   j.member("raw_energy", r.raw_energy);
+  j.member("start_raw_energy", r.start_raw_energy);
+  j.member("stopped", r.stopped());
   j.member("inverted_triangles", r.inverted_triangles);
   j.member("degenerate_uv_triangles", r.degenerate_uv_triangles);
   j.member("boundary_self_intersections", r.boundary_self_intersections);
