@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
     std::printf("{\"solver\": \"%s\", \"faces\": %zu, \"unknowns\": %d, \"ok\": %s, "
                 "\"seconds_analyze\": %.4f, \"seconds_factorize\": %.4f, \"seconds_solve\": %.4f, "
                 "\"seconds_total\": %.4f}\n",
-                name, mesh.number_of_faces(), free, solved ? "true" : "false", s_analyze,
+                name, std::size_t(mesh.number_of_faces()), free, solved ? "true" : "false", s_analyze,
                 s_factor, s_solve, s_analyze + s_factor + s_solve);
     std::fflush(stdout);
   }

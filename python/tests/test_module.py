@@ -105,10 +105,12 @@ def py_options(args):
 @needs_cli
 @pytest.mark.parametrize("energy,args", CASES)
 def test_bit_identical_to_cli(energy, args, tmp_path):
-    r = run_cli(MESH, tmp_path, ["--energy", energy] + args)
+    # (--uv-scale raw: the files hold the optimizer's UVs, not the layout fitted into [0,1]^2)
+    r = run_cli(MESH, tmp_path, ["--energy", energy, "--uv-scale", "raw"] + args)
     assert r.returncode == 0, r.stderr
     with open(tmp_path / "stats.json") as f:
         cli = json.load(f)
+    assert cli["uv_obj_scale"] == 1.0
     V, F = ip.read_mesh(MESH)
     res = ip.parameterize(V, F, energy=energy, **py_options(args))
     intrinsic = tmp_path / "intrinsic.obj"
