@@ -207,11 +207,19 @@ def check_atlas(a, out, stats):
               "chart %d: surface area %r == evaluator's %r" % (c["chart"], c["surface_area"],
                                                             ev["area_3d"]))
         inverted += ev["inverted"]
-    ev = evaluate(a.evaluator, os.path.join(out, "uv.obj"), a.surface)
+    check_uv_obj_as_written(a, os.path.join(out, "uv.obj"), stats)
+    return finish()
+
+
+def check_uv_obj_as_written(a, obj, stats):
+    """uv.obj as written: its inverted triangles are stats.json's count, and
+    with --surface it has the input's area and lies on the input surface.
+    False when the evaluator does not run."""
+    ev = evaluate(a.evaluator, obj, a.surface)
     if ev is None:
-        return finish()
+        return False
     check(stats.get("uv_obj_inverted_triangles") == ev["inverted"],
-          "uv_obj_inverted_triangles %r == evaluator's %r on uv.obj"
+          "uv_obj_inverted_triangles %r == evaluator's %r on uv.obj as written"
           % (stats.get("uv_obj_inverted_triangles"), ev["inverted"]))
     if a.surface:
         check(ev.get("area_rel_err", 1) <= 1e-9,
@@ -219,7 +227,7 @@ def check_atlas(a, out, stats):
         check(ev.get("max_dist_to_surface_rel", 1) <= 1e-9,
               "uv.obj lies on the input surface (%r of the bounding box)"
               % ev.get("max_dist_to_surface_rel"))
-    return finish()
+    return True
 
 
 def main():
@@ -320,18 +328,8 @@ def main():
         ev = evaluate(a.evaluator, obj)
     if ev is None:
         return finish()
-    ev_file = evaluate(a.evaluator, obj, a.surface)
-    if ev_file is None:
+    if not check_uv_obj_as_written(a, obj, stats):
         return finish()
-    check(stats.get("uv_obj_inverted_triangles") == ev_file["inverted"],
-          "uv_obj_inverted_triangles %r == evaluator's %r on uv.obj as written"
-          % (stats.get("uv_obj_inverted_triangles"), ev_file["inverted"]))
-    if a.surface:
-        check(ev_file.get("area_rel_err", 1) <= 1e-9,
-              "uv.obj has the input's area (relative error %r)" % ev_file.get("area_rel_err"))
-        check(ev_file.get("max_dist_to_surface_rel", 1) <= 1e-9,
-              "uv.obj lies on the input surface (%r of the bounding box)"
-              % ev_file.get("max_dist_to_surface_rel"))
     key = ENERGY_KEYS.get(stats.get("energy_name"))
     if not check(key is not None, "known energy name %r" % stats.get("energy_name")):
         return finish()
