@@ -427,6 +427,9 @@ BOOST_AUTO_TEST_CASE(fuzz_read_mesh_findings) {
       {"coff_keyword_followed_by_control_char", "off", C::FILE_UNREADABLE, "'"},
       // scan_color() past the end of the file (the first guard stopped there)
       {"coff_vertex_past_end_of_file", "off", C::FILE_UNREADABLE, "vertex 0 (of 1) has 0 numbers"},
+      // File_header_OFF: 2 * 1946825760 in int (UBSan) in a binary header whose
+      // BINARY keyword runs into non-alphanumeric bytes
+      {"off_binary_keyword_then_garbage", "off", C::FILE_UNREADABLE, "the header announces"},
       // triangulate_faces(): a precondition of Constrained_triangulation_2
       {"obj_polygon_with_coincident_corners", "obj", C::DEGENERATE_FACE,
        "face 0 (vertices 0 1 2 5 4) has vertices 1 and 4 at the same position"},

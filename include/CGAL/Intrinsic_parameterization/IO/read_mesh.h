@@ -225,11 +225,18 @@ inline Validation_result check_OFF_for_CGAL_scanner(const std::string& path) try
         if (r.ec != std::errc() || x < 0 || std::uintmax_t(x) > bytes)
           return too_many(token.substr(0, std::size_t(r.ptr - token.data())));
       }
-    } else if (known && head >> token && token == "BINARY") {
-      if (head.peek() == '\n')
-        head.get();
-      else
-        std::getline(head, token);
+    } else if (known) {
+      // BINARY as the parser reads it: the letters and digits up to the first
+      // other character, which is consumed; unless it ends the line the rest
+      // of the line is skipped (a first guard compared the whole
+      // whitespace-delimited token, and missed "BINARY\xff...": found by
+      // fuzz_read_mesh)
+      std::string word;
+      char c = 0;
+      while (head.get(c) && std::isalnum(static_cast<unsigned char>(c)))
+        word += c;
+      if (word != "BINARY") return Validation_result();
+      if (c != '\n') std::getline(head, token);
       for (std::size_t k = 0; k < counts; ++k) {
         unsigned char b[4] = {0, 0, 0, 0};
         if (!head.read(reinterpret_cast<char*>(b), 4)) break;
