@@ -430,6 +430,10 @@ BOOST_AUTO_TEST_CASE(fuzz_read_mesh_findings) {
       // File_header_OFF: 2 * 1946825760 in int (UBSan) in a binary header whose
       // BINARY keyword runs into non-alphanumeric bytes
       {"off_binary_keyword_then_garbage", "off", C::FILE_UNREADABLE, "the header announces"},
+      // scan_color() on an empty vertex line: a word after the keyword that is
+      // not BINARY (here of a comment behind a control character) must not
+      // skip the line checks (a regression of the BINARY guard above)
+      {"coff_keyword_then_comment_word", "off", C::FILE_UNREADABLE, "vertex 0 (of 4)"},
       // triangulate_faces(): a precondition of Constrained_triangulation_2
       {"obj_polygon_with_coincident_corners", "obj", C::DEGENERATE_FACE,
        "face 0 (vertices 0 1 2 5 4) has vertices 1 and 4 at the same position"},

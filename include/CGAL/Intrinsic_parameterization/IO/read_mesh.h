@@ -235,9 +235,9 @@ inline Validation_result check_OFF_for_CGAL_scanner(const std::string& path) try
       char c = 0;
       while (head.get(c) && std::isalnum(static_cast<unsigned char>(c)))
         word += c;
-      if (word != "BINARY") return Validation_result();
-      if (c != '\n') std::getline(head, token);
-      for (std::size_t k = 0; k < counts; ++k) {
+      // (not BINARY: the parser fails, or the checks below see the file)
+      if (word == "BINARY" && c != '\n') std::getline(head, token);
+      for (std::size_t k = 0; word == "BINARY" && k < counts; ++k) {
         unsigned char b[4] = {0, 0, 0, 0};
         if (!head.read(reinterpret_cast<char*>(b), 4)) break;
         const std::int32_t x = std::int32_t(std::uint32_t(b[0]) << 24 | std::uint32_t(b[1]) << 16 |
