@@ -434,6 +434,9 @@ BOOST_AUTO_TEST_CASE(fuzz_read_mesh_findings) {
       // not BINARY (here of a comment behind a control character) must not
       // skip the line checks (a regression of the BINARY guard above)
       {"coff_keyword_then_comment_word", "off", C::FILE_UNREADABLE, "vertex 0 (of 4)"},
+      // File_header_OFF: a negative binary vertex count converted to int
+      // (UBSan); the keyword "OFF" is glued to "BINARY" by a control byte
+      {"off_keyword_glued_to_binary", "off", C::FILE_UNREADABLE, "the header announces"},
       // triangulate_faces(): a precondition of Constrained_triangulation_2
       {"obj_polygon_with_coincident_corners", "obj", C::DEGENERATE_FACE,
        "face 0 (vertices 0 1 2 5 4) has vertices 1 and 4 at the same position"},

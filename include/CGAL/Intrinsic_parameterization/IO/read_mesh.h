@@ -201,12 +201,17 @@ inline Validation_result check_OFF_for_CGAL_scanner(const std::string& path) try
   // is refused.
   {
     std::ifstream head(path, std::ios::binary);
+    // the keyword as the parser reads it: its first character, then letters
+    // and digits up to the first other character, which is consumed (reading
+    // a whitespace-delimited token instead took "OFF\x8dBINARY" for one word
+    // and the file for a text OFF: found by fuzz_read_mesh)
     std::string keyword;
-    head >> CGAL::skip_comment_OFF >> keyword;
-    // (the parser takes the letters and digits of the keyword, then the counts)
-    keyword.erase(std::find_if(keyword.begin(), keyword.end(),
-                               [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }),
-                  keyword.end());
+    char first = 0;
+    if (head >> CGAL::skip_comment_OFF >> first) {
+      keyword += first;
+      for (char c = 0; head.get(c) && std::isalnum(static_cast<unsigned char>(c));)
+        keyword += c;
+    }
     auto ends_with = [&](const char* tail) {
       const std::size_t n = std::strlen(tail);
       return keyword.size() >= n && keyword.compare(keyword.size() - n, n, tail) == 0;
