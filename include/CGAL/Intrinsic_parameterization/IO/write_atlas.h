@@ -366,16 +366,17 @@ std::string atlas_stats_json(const Atlas& atlas, const char* energy, bool divide
   if (exported)
     for (const std::string& w : exported->warnings)
       j.value(w);
-  for (std::size_t c = 0; c < atlas.charts.size(); ++c)
-    if (atlas.charts[c].packed && atlas.charts[c].result.inverted_triangles > 0)
-      j.value("chart " + std::to_string(c) + ": " +
-              std::to_string(atlas.charts[c].result.inverted_triangles) +
+  for (std::size_t c = 0; c < atlas.charts.size(); ++c) {
+    const auto& r = atlas.charts[c].result;
+    if (!atlas.charts[c].packed) continue;
+    if (r.inverted_triangles > 0)
+      j.value("chart " + std::to_string(c) + ": " + std::to_string(r.inverted_triangles) +
               " inverted UV triangle(s)");
-  for (std::size_t c = 0; c < atlas.charts.size(); ++c)
-    if (atlas.charts[c].packed && atlas.charts[c].result.boundary_self_intersections > 0)
+    if (r.boundary_self_intersections > 0)
       j.value("chart " + std::to_string(c) + ": the UV boundary overlaps itself (" +
-              std::to_string(atlas.charts[c].result.boundary_self_intersections) +
+              std::to_string(r.boundary_self_intersections) +
               " intersecting pair(s) of boundary edges)");
+  }
   j.end_array();
   j.key("seconds").begin_object();
   j.member("load", info.seconds_load);

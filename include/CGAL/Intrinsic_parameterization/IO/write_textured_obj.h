@@ -193,7 +193,6 @@ struct Textured_obj_summary {
   std::size_t vertices = 0, faces = 0;
   std::size_t inverted_uv_faces = 0;   ///< triangles with negative UV orientation
   std::size_t degenerate_uv_faces = 0; ///< triangles with collinear UVs
-  std::array<double, 2> vt_min = {{0, 0}}, vt_max = {{0, 0}}; ///< bounding box of the `vt`
 };
 
 /// Writes `mesh` with the per-vertex UVs `uv` as a textured OBJ in the
@@ -276,13 +275,8 @@ bool write_textured_obj(const std::string& dir, const CGAL::Surface_mesh<Point_3
   }
 
   std::vector<std::array<double, 2>> written(tex.size());
-  for (std::size_t k = 0; k < tex.size(); ++k) {
+  for (std::size_t k = 0; k < tex.size(); ++k)
     written[k] = transform(tex[k][0], tex[k][1]);
-    for (int c = 0; c < 2; ++c) {
-      summary.vt_min[c] = k ? (std::min)(summary.vt_min[c], written[k][c]) : written[k][c];
-      summary.vt_max[c] = k ? (std::max)(summary.vt_max[c], written[k][c]) : written[k][c];
-    }
-  }
   summary.vertices = nv;
   summary.faces = mesh.number_of_faces();
   for (auto f : mesh.faces()) {
