@@ -5,7 +5,8 @@ set -euo pipefail
 pkgs=(build-essential cmake libcgal-dev libeigen3-dev libboost-dev libboost-test-dev
       libboost-graph-dev libboost-program-options-dev libsuitesparse-dev libpng-dev
       doxygen python3-numpy python3-scipy python3-matplotlib
-      pybind11-dev python3-pybind11 python3-dev python3-venv python3-setuptools python3-pytest)
+      pybind11-dev python3-pybind11 python3-dev python3-venv python3-setuptools python3-pytest
+      libtbb-dev libopenblas0)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
