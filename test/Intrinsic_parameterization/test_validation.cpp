@@ -28,6 +28,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -422,6 +423,9 @@ BOOST_AUTO_TEST_CASE(fuzz_read_mesh_findings) {
        "vertex 1 (of 4) has 6 numbers on its line, with a colour"},
       // File_header_OFF: 2 * 2077777777 in int (UBSan); 402 vertices come first
       {"coff_header_count_near_int_max", "off", C::FILE_UNREADABLE, "the header announces 402,"},
+      // read_OFF() resized a binary face to its announced degree, 1.7e9
+      // indices (13.7 GB), before reading them
+      {"off_binary_face_size_oom", "off", C::FILE_UNREADABLE, "vertex indices, more than the"},
       // scan_color() on an empty line: the first guard compared the whole
       // first token ("COFF\x06") with "OFF", not its letters as CGAL does
       {"coff_keyword_followed_by_control_char", "off", C::FILE_UNREADABLE, "'"},
@@ -466,7 +470,33 @@ BOOST_AUTO_TEST_CASE(off_files_unsafe_for_cgal_scanner_are_refused) {
   struct Case {
     std::string name, text, part; // part empty: must load
   };
+  // binary OFF as CGAL 5.5's read_OFF() reads it: big-endian int32 counts,
+  // float32 coordinates, int32 face degree and indices (it reads no colour
+  // count after a face)
+  auto binary_off = [](std::int32_t second_degree) {
+    std::string b = "OFF BINARY\n";
+    auto i32 = [&b](std::int32_t x) {
+      for (int s = 24; s >= 0; s -= 8)
+        b += char((std::uint32_t(x) >> s) & 0xff);
+    };
+    auto f32 = [&](float x) {
+      std::uint32_t u;
+      std::memcpy(&u, &x, 4);
+      i32(std::int32_t(u));
+    };
+    for (std::int32_t x : {4, 2, 0})
+      i32(x);
+    for (float x : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 1.f, 1.f, 0.f, 0.f, 1.f, 0.f})
+      f32(x);
+    for (std::int32_t x : {3, 0, 1, 2, second_degree, 0, 2, 3})
+      i32(x);
+    return b;
+  };
   const std::vector<Case> cases = {
+      {"binary_off_ok", binary_off(3), ""},
+      // read_OFF() would resize face 1 to 2^30 indices (8 GB) before reading it
+      {"binary_off_face_degree_beyond_the_file", binary_off(1 << 30),
+       "face 1 (of 2) announces 1073741824 vertex indices"},
       {"coff_ok",
        "COFF\n4 2 0\n0 0 0 255 0 0\n1 0 0 0 255 0\n1 1 0 0 0 255\n0 1 0 9 9 9 255\n" + quad_faces,
        ""},

@@ -259,7 +259,47 @@ inline Validation_result check_OFF_for_CGAL_scanner(const std::string& path) try
   // least 2 bytes (text) or 12 (binary)
   if (nv > bytes / 2 || nf > bytes / 2 || nv + nf > bytes / 2)
     return too_many(std::to_string(nv) + " vertices and " + std::to_string(nf) + " faces");
-  if (scanner.binary()) return Validation_result();
+  if (scanner.binary()) {
+    // read_OFF() resizes each polygon to the degree the file gives before
+    // reading its indices: a 45-byte file announcing 1.7e9 indices made it
+    // allocate 13.7 GB (found by fuzz_read_mesh). The file is walked here with
+    // the scanner's own calls, in read_OFF()'s order, and a degree larger
+    // than the bytes left (4 per index) is refused.
+    std::size_t left = bytes;
+    for (std::size_t i = 0; i < nv && in.good(); ++i) {
+      double x, y, z, w;
+      scanner.scan_vertex(x, y, z, w);
+      if (scanner.has_normals()) scanner.scan_normal(x, y, z);
+      unsigned char r, g, b;
+      if (scanner.has_vcolors()) scanner.scan_color(r, g, b);
+      if (scanner.has_textures()) scanner.scan_texture(x, y);
+    }
+    const std::streamoff at = in.good() ? std::streamoff(in.tellg()) : std::streamoff(-1);
+    if (at < 0) return Validation_result(); // read_OFF() stops in the vertices
+    left -= std::min<std::size_t>(left, std::size_t(at));
+    for (std::size_t i = 0; i < nf && in.good(); ++i) {
+      std::size_t degree = 0;
+      scanner.scan_facet(degree, i);
+      if (!in.good()) break;
+      if (degree > left / 4) {
+        std::ostringstream os;
+        os << "'" << path << "': face " << i << " (of " << nf << ") announces " << degree
+           << " vertex indices, more than the " << left
+           << " bytes left in the file can hold (CGAL::IO::read_OFF() cannot read it safely; "
+              "the file is refused)";
+        return make_failure(Validation_code::FILE_UNREADABLE, os.str());
+      }
+      std::size_t id = 0;
+      for (std::size_t j = 0; j < degree && in.good(); ++j)
+        scanner.scan_facet_vertex_index(id, j + 1, i);
+      unsigned char r, g, b;
+      if (in.good() && scanner.has_fcolors()) scanner.scan_color(r, g, b);
+      const std::streamoff now = in.good() ? std::streamoff(in.tellg()) : std::streamoff(-1);
+      if (now < 0) break;
+      left = bytes - std::min<std::size_t>(bytes, std::size_t(now));
+    }
+    return Validation_result();
+  }
   const std::ptrdiff_t H = scanner.is_homogeneous() ? 1 : 0;
   const bool colors = scanner.has_colors(), textures = scanner.has_textures();
   const std::ptrdiff_t first_color = 3 + H + (scanner.has_normals() ? 3 + H : 0);
