@@ -10,6 +10,9 @@
 // area) and checked with the exact `count_inverted_triangles()`. Times are
 // medians over --runs runs, the methods interleaved within each run so that
 // the load of the (shared) machine hits both sides of a ratio alike.
+// With --flips, each energy also runs through parameterize() with its
+// default options (Algorithm 1: positions and intrinsic flips), so a table
+// sets our time with flips beside our positions-only time and CGAL's.
 #include "bench_common.h"
 #include <CGAL/Intrinsic_parameterization/IO/read_mesh.h>
 #include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
@@ -19,6 +22,7 @@
 #include <CGAL/Intrinsic_parameterization/energies/Symmetric_Dirichlet_energy.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/optimize_positions.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/uv_map.h>
+#include <CGAL/Intrinsic_parameterization/parameterize.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -96,7 +100,8 @@ void evaluate(const Energy& energy, const Tr& tr, const IP::UV_map& uv, Run& r) 
 // positions from scratch (the build is timed too: CGAL's time includes its
 // own set-up). The result is evaluated on `tr_eval` (the same input triangulation).
 template <class Energy>
-void run_ours(const Energy& energy, const Mesh& mesh, const Tr& tr_eval, Run& r) {
+void run_ours(const Energy& energy, const Mesh& mesh, const Tr& tr_eval, Run& r,
+              bool injective = false) {
   r.attempted = true;
   IP::UV_map uv;
   IP::Optimizer_result res;
@@ -104,7 +109,9 @@ void run_ours(const Energy& energy, const Mesh& mesh, const Tr& tr_eval, Run& r)
   const double c0 = cpu_now();
   try {
     const Tr tr(mesh);
-    res = IP::optimize_positions(energy, tr, uv);
+    IP::Optimizer_options opt;
+    opt.injective = injective;
+    res = IP::optimize_positions(energy, tr, uv, opt);
   } catch (const std::exception& e) {
     r.ok = false;
     r.error = std::string("exception: ") + e.what();
@@ -121,6 +128,40 @@ void run_ours(const Energy& energy, const Mesh& mesh, const Tr& tr_eval, Run& r)
   r.iterations = res.iterations;
   r.converged = res.converged;
   evaluate(energy, tr_eval, uv, r);
+}
+
+// Ours with flips: parameterize() on a triangulation built inside the
+// timing, default options but `injective` for ARAP when asked; the energy
+// is the result's (on the final intrinsic triangulation).
+template <class Energy>
+void run_flips(const Energy& energy, const Mesh& mesh, bool injective, Run& r) {
+  r.attempted = true;
+  IP::Parameterization_result<> res;
+  IP::Parameterization_options opt;
+  opt.optimizer.injective = injective;
+  const auto t0 = Clock::now();
+  const double c0 = cpu_now();
+  try {
+    Tr tr(mesh);
+    res = IP::parameterize(tr, energy, IP::UV_map(), opt);
+  } catch (const std::exception& e) {
+    r.ok = false;
+    r.error = std::string("exception: ") + e.what();
+    return;
+  }
+  r.seconds.push_back(seconds_since(t0));
+  r.cpu.push_back(cpu_now() - c0);
+  r.ok = res.ok() && std::isfinite(res.energy);
+  if (!r.ok) {
+    r.error = res.ok() ? "non-finite energy"
+                       : std::string(IP::error_code_message(res.code)) + ": " + res.message;
+    return;
+  }
+  r.energy = res.energy;
+  r.raw = res.raw_energy;
+  r.inverted = res.inverted_triangles + res.degenerate_uv_triangles;
+  r.iterations = static_cast<int>(res.position_iterations);
+  r.converged = !res.alternation.hit_max_outer;
 }
 
 // CGAL: parameterize() from the longest border (found inside the timing),
@@ -161,9 +202,31 @@ void run_cgal(const Energy& energy, Mesh& mesh, UV_pmap uvpm, const Tr& tr_eval,
   evaluate(energy, tr_eval, uv, r);
 }
 
-enum Method { H_OURS, H_DCM, C_OURS, C_LSCM, A_OURS, A_CGAL, SD_OURS, N_METHODS };
-const char* const method_name[N_METHODS] = {
-    "harmonic", "cgal_dcm", "conformal", "cgal_lscm", "arap", "cgal_arap", "symmetric_dirichlet"};
+enum Method {
+  H_OURS,
+  H_DCM,
+  C_OURS,
+  C_LSCM,
+  A_OURS,
+  A_CGAL,
+  SD_OURS,
+  H_FLIPS,
+  C_FLIPS,
+  A_FLIPS,
+  SD_FLIPS,
+  N_METHODS
+};
+const char* const method_name[N_METHODS] = {"harmonic",
+                                            "cgal_dcm",
+                                            "conformal",
+                                            "cgal_lscm",
+                                            "arap",
+                                            "cgal_arap",
+                                            "symmetric_dirichlet",
+                                            "harmonic_flips",
+                                            "conformal_flips",
+                                            "arap_flips",
+                                            "symmetric_dirichlet_flips"};
 
 struct Mesh_result {
   Mesh_file file;
@@ -251,6 +314,58 @@ void print_pair(std::ostream& os, const std::vector<Mesh_result>& results, Metho
      << cgal_failed << "\n";
 }
 
+// The --flips table of one energy: our time with flips (parameterize()),
+// positions only and CGAL's (method `cgal`, or N_METHODS for none), their
+// energies, and the summary of CGAL's time / ours with flips.
+void print_flips(std::ostream& os, const std::vector<Mesh_result>& results, Method pos,
+                 Method flips, Method cgal, const char* title) {
+  char line[512];
+  os << "\n== " << title << ": with flips, positions only" << (cgal == N_METHODS ? "" : ", CGAL")
+     << " ==\n";
+  std::snprintf(line, sizeof line, "%-38s %7s %14s %14s %14s %7s %9s %9s %9s %8s\n", "mesh",
+                "faces", "E flips", "E positions", "E cgal", "inv fl", "ms flips", "ms pos",
+                "ms cgal", "cgal/fl");
+  os << line;
+  std::vector<double> ratio, cpu_ratio, flips_over_pos, energy_gain;
+  std::size_t failed = 0, inverted_meshes = 0;
+  for (const Mesh_result& m : results) {
+    if (!m.load_error.empty() || !m.run[flips].attempted) continue;
+    const Run &f = m.run[flips], &p = m.run[pos];
+    const bool has_cgal = cgal != N_METHODS && m.run[cgal].attempted && m.run[cgal].ok;
+    const Run* c = has_cgal ? &m.run[cgal] : nullptr;
+    if (!f.ok) ++failed;
+    if (f.ok && f.inverted) ++inverted_meshes;
+    const double r = (f.ok && c) ? c->time() / f.time() : NaN;
+    std::snprintf(line, sizeof line, "%-38s %7zu %14s %14s %14s %7s %9s %9s %9s %8s",
+                  m.file.name.c_str(), m.faces, f.ok ? fmt(f.energy, 8).c_str() : "FAIL",
+                  p.ok ? fmt(p.energy, 8).c_str() : "-", c ? fmt(c->energy, 8).c_str() : "-",
+                  f.ok ? std::to_string(f.inverted).c_str() : "-", fmt_ms(f.time()).c_str(),
+                  p.ok ? fmt_ms(p.time()).c_str() : "-", c ? fmt_ms(c->time()).c_str() : "-",
+                  fmt(r, 3).c_str());
+    os << line;
+    if (!f.ok) os << "  " << f.error;
+    os << "\n";
+    if (f.ok && c) {
+      ratio.push_back(r);
+      cpu_ratio.push_back(c->cpu_time() / f.cpu_time());
+    }
+    if (f.ok && p.ok) {
+      flips_over_pos.push_back(f.time() / p.time());
+      energy_gain.push_back(f.energy / p.energy);
+    }
+  }
+  os << "summary " << title << " with flips: failures " << failed
+     << ", meshes with inverted triangles " << inverted_meshes << "; time flips/positions median "
+     << fmt(median(flips_over_pos), 3) << ", max " << fmt(quantile(flips_over_pos, 1), 3)
+     << "; energy flips/positions median " << fmt(median(energy_gain), 6) << ", max "
+     << fmt(quantile(energy_gain, 1), 6) << "\n";
+  if (cgal != N_METHODS)
+    os << "summary " << title << " with flips: CGAL time / ours median " << fmt(median(ratio), 3)
+       << ", min " << fmt(quantile(ratio, 0), 3) << " over " << ratio.size()
+       << " meshes (wall clock); CPU median " << fmt(median(cpu_ratio), 3) << ", min "
+       << fmt(quantile(cpu_ratio, 0), 3) << "\n";
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -279,7 +394,9 @@ int main(int argc, char** argv) {
       "comma-separated substrings: only meshes whose name contains one")(
       "energy-tol", po::value<double>(&energy_tol)->default_value(1e-9),
       "relative tolerance of the 'ours <= cgal' energy count")(
-      "csv", po::value<std::string>(&csv_path), "write one row per mesh and method to this file");
+      "csv", po::value<std::string>(&csv_path), "write one row per mesh and method to this file")(
+      "flips", "also run each energy with flips (parameterize(), default options)")(
+      "injective", "ARAP in injective mode (the CLI's default), positions only and with flips");
   po::positional_options_description pos;
   pos.add("dir", 1);
   po::variables_map vm;
@@ -295,6 +412,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (!vm.count("default-malloc")) bench::keep_freed_memory();
+  const bool with_flips = vm.count("flips") > 0, injective = vm.count("injective") > 0;
   if (dir.empty()) dir = IP_SHARED_MESHES;
   runs = std::max(1, runs);
   std::set<std::string> energies;
@@ -370,18 +488,26 @@ int main(int argc, char** argv) {
       if (energies.count("harmonic")) {
         if (want(H_OURS)) run_ours(IP::Harmonic_energy(), mesh, tr_eval, mr.run[H_OURS]);
         if (want(H_DCM)) run_cgal<DCM>(IP::Harmonic_energy(), mesh, uvpm, tr_eval, mr.run[H_DCM]);
+        if (with_flips && want(H_FLIPS))
+          run_flips(IP::Harmonic_energy(), mesh, false, mr.run[H_FLIPS]);
       }
       if (energies.count("conformal")) {
         if (want(C_OURS)) run_ours(IP::Conformal_energy(), mesh, tr_eval, mr.run[C_OURS]);
         if (want(C_LSCM))
           run_cgal<LSCM>(IP::Conformal_energy(), mesh, uvpm, tr_eval, mr.run[C_LSCM]);
+        if (with_flips && want(C_FLIPS))
+          run_flips(IP::Conformal_energy(), mesh, false, mr.run[C_FLIPS]);
       }
       if (energies.count("arap")) {
-        if (want(A_OURS)) run_ours(IP::ARAP_energy(), mesh, tr_eval, mr.run[A_OURS]);
+        if (want(A_OURS)) run_ours(IP::ARAP_energy(), mesh, tr_eval, mr.run[A_OURS], injective);
         if (want(A_CGAL)) run_cgal<CARAP>(IP::ARAP_energy(), mesh, uvpm, tr_eval, mr.run[A_CGAL]);
+        if (with_flips && want(A_FLIPS))
+          run_flips(IP::ARAP_energy(), mesh, injective, mr.run[A_FLIPS]);
       }
       if (energies.count("sd") && want(SD_OURS))
         run_ours(IP::Symmetric_Dirichlet_energy(), mesh, tr_eval, mr.run[SD_OURS]);
+      if (energies.count("sd") && with_flips && want(SD_FLIPS))
+        run_flips(IP::Symmetric_Dirichlet_energy(), mesh, false, mr.run[SD_FLIPS]);
       if (!any) break;
     }
     // progress line
@@ -459,6 +585,14 @@ int main(int argc, char** argv) {
        << (std::isfinite(face_time) ? fmt(face_time, 4) + " s wall, " + fmt(face_cpu, 4) + " s CPU"
                                     : std::string("(not run)"))
        << " (target <= 5 s)\n";
+  }
+  if (with_flips) {
+    if (energies.count("harmonic")) print_flips(os, results, H_OURS, H_FLIPS, H_DCM, "harmonic");
+    if (energies.count("conformal")) print_flips(os, results, C_OURS, C_FLIPS, C_LSCM, "conformal");
+    if (energies.count("arap"))
+      print_flips(os, results, A_OURS, A_FLIPS, A_CGAL, injective ? "ARAP (injective)" : "ARAP");
+    if (energies.count("sd"))
+      print_flips(os, results, SD_OURS, SD_FLIPS, N_METHODS, "symmetric Dirichlet");
   }
   std::size_t skipped = 0;
   for (const Mesh_result& m : results)
