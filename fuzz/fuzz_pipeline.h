@@ -5,12 +5,16 @@
 // predicates). The mesh goes through validation, then parameterize() with flips and
 // Normal_coordinates attached, then make_common_subdivision(). Checked: no crash or hang, the
 // normal coordinates stay consistent, and a successful run returns finite
-// UVs and energies and a valid, finite common subdivision.
+// UVs and energies and a valid, finite common subdivision. Two bits of the shape byte instead
+// wrap the grid into a cylinder (two boundary loops) or a torus (closed, genus 1), which go
+// through parameterize_atlas(): the cut to charts, each chart's alternation and the packing;
+// checked: a successful atlas has finite chart UVs and energies, and its packed UVs lie in [0,1]².
 #ifndef CGAL_INTRINSIC_PARAMETERIZATION_FUZZ_PIPELINE_H
 #define CGAL_INTRINSIC_PARAMETERIZATION_FUZZ_PIPELINE_H
 
 #include "fuzz_support.h"
 
+#include <CGAL/Intrinsic_parameterization/Atlas.h>
 #include <CGAL/Intrinsic_parameterization/Common_subdivision.h>
 #include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_parameterization/Normal_coordinates.h>
@@ -42,14 +46,26 @@ inline bool finite(double x) {
   return std::isfinite(x);
 }
 
+// The surface the grid is made into.
+enum class Grid_topology { Disk, Cylinder, Torus };
+
 // A grid of (n+1) x (n+1) vertices with spacing 1, each vertex moved by
 // the bytes: in the plane by up to 0.45 (mild mode) or by a random power of
 // two down to 2^-52 (near-coincident mode), and in height by up to `relief`.
-inline Fuzz_mesh make_grid(Byte_reader& in) {
+// Bits 6 and 7 of the shape byte (for n >= 3) wrap the columns around a
+// cylinder of circumference n, or the columns and the rows around a torus
+// (the grid's last column and row are then its first), with the same
+// perturbations applied in the cylinder's or torus's local frame.
+inline Fuzz_mesh make_grid(Byte_reader& in, Grid_topology& topology) {
   const std::uint8_t shape = in.byte();
   const int n = 1 + shape % 5;
   const bool tiny = (shape & 0x20) != 0;
   const double relief = ((shape >> 3) & 3) * 0.5;
+  const int wrap = n >= 3 ? (shape >> 6) - 1 : 0; // 0 or less: disk, 1: cylinder, 2: torus
+  topology = wrap == 1 ? Grid_topology::Cylinder
+                       : (wrap == 2 ? Grid_topology::Torus : Grid_topology::Disk);
+  const bool wrap_i = wrap >= 1, wrap_j = wrap == 2;
+  const double two_pi = 6.283185307179586, r = n / two_pi, R = 2 * r + 1;
   Fuzz_mesh m;
   std::vector<Fuzz_mesh::Vertex_index> v;
   for (int j = 0; j <= n; ++j)
@@ -62,8 +78,19 @@ inline Fuzz_mesh make_grid(Byte_reader& in) {
         else
           c = static_cast<std::int8_t>(b) / 128.0;
       }
-      v.push_back(
-          m.add_vertex(CGAL::Epick::Point_3(i + 0.45 * d[0], j + 0.45 * d[1], relief * d[2])));
+      if ((wrap_i && i == n) || (wrap_j && j == n)) { // the same vertex as column / row 0
+        v.push_back(v[(wrap_j && j == n ? 0 : j) * (n + 1) + (wrap_i && i == n ? 0 : i)]);
+        continue;
+      }
+      const double x = i + 0.45 * d[0], y = j + 0.45 * d[1], h = relief * d[2];
+      const double a = two_pi * x / n, b = two_pi * y / n;
+      CGAL::Epick::Point_3 p(x, y, h);
+      if (topology == Grid_topology::Cylinder)
+        p = CGAL::Epick::Point_3((r + h) * std::cos(a), (r + h) * std::sin(a), y);
+      else if (topology == Grid_topology::Torus)
+        p = CGAL::Epick::Point_3((R + (r + h) * std::cos(b)) * std::cos(a),
+                                 (R + (r + h) * std::cos(b)) * std::sin(a), (r + h) * std::sin(b));
+      v.push_back(m.add_vertex(p));
     }
   std::uint8_t diagonals = 0;
   for (int j = 0; j < n; ++j)
@@ -135,13 +162,54 @@ std::string run_energy(const Fuzz_mesh& mesh, const IP::Parameterization_options
   return std::string();
 }
 
+// A cylinder or a torus through parameterize_atlas().
+template <class Energy>
+std::string run_atlas(const Fuzz_mesh& mesh, const IP::Parameterization_options& opt) {
+  IP::Atlas_options options;
+  options.parameterization = opt;
+  const IP::Atlas_result<Fuzz_mesh::Point> atlas = IP::parameterize_atlas(mesh, Energy(), options);
+  IP_FUZZ_CHECK(atlas.ok || !atlas.message.empty());
+  for (const auto& c : atlas.charts) {
+    if (!c.packed) {
+      IP_FUZZ_CHECK(!c.error.empty());
+      continue;
+    }
+    IP_FUZZ_CHECK(c.result.ok());
+    IP_FUZZ_CHECK(finite(c.result.energy) && finite(c.result.raw_energy));
+    IP_FUZZ_CHECK(finite(c.scale) && c.scale > 0 && finite(c.offset.x()) && finite(c.offset.y()));
+    for (const auto& p : c.result.uv) {
+      IP_FUZZ_CHECK(finite(p.x()) && finite(p.y()));
+      const Eigen::Vector2d q = c.offset + c.scale * Eigen::Vector2d(p.x(), p.y());
+      const double slack = 1e-9;
+      IP_FUZZ_CHECK(q.x() >= -slack && q.y() >= -slack && q.x() <= 1 + slack && q.y() <= 1 + slack);
+    }
+  }
+  return std::string();
+}
+
 } // namespace internal
 
 inline std::string check_pipeline(const std::uint8_t* data, std::size_t size) {
   Byte_reader in(data, size);
   const std::uint8_t energy = in.byte();
   const IP::Parameterization_options opt = internal::make_options(in);
-  const Fuzz_mesh mesh = internal::make_grid(in);
+  internal::Grid_topology topology;
+  const Fuzz_mesh mesh = internal::make_grid(in, topology);
+  if (topology != internal::Grid_topology::Disk) {
+    IP::Validation_options surface = opt.validation;
+    surface.require_disk = false;
+    if (!IP::validate_disk_triangle_mesh(mesh, surface).ok()) return std::string();
+    switch (energy % 4) {
+    case 0:
+      return internal::run_atlas<IP::Harmonic_energy>(mesh, opt);
+    case 1:
+      return internal::run_atlas<IP::Conformal_energy>(mesh, opt);
+    case 2:
+      return internal::run_atlas<IP::Symmetric_Dirichlet_energy>(mesh, opt);
+    default:
+      return internal::run_atlas<IP::ARAP_energy>(mesh, opt);
+    }
+  }
   if (!IP::validate_disk_triangle_mesh(mesh, opt.validation).ok()) return std::string();
   switch (energy % 4) {
   case 0:
