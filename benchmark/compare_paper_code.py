@@ -294,8 +294,11 @@ def our_run(a, mesh, args, out):
         r["outer"] = s["iterations"]["outer"]
         r["flips"] = s["flips"]["total"]
         r["injective"] = s["options"].get("injective")
-        if s.get("uv_obj_scale", 1) != 1 or not s.get("uv_obj_is_common_subdivision", True):
-            r["status"] = "uv.obj not raw scale / not the common subdivision"
+        if s.get("uv_obj_scale", 1) != 1:
+            r["status"] = "uv.obj not at the optimizer's scale (%s)" % s["uv_obj_scale"]
+        # uv.obj is the common subdivision, or the input triangulation when the result's
+        # triangulation is the input's: exact either way, unless mollified or a fallback
+        r["uv_obj_exact"] = s.get("uv_obj_exact", True)
     except (OSError, KeyError, ValueError) as e:
         r["status"] = "no stats.json (%s)" % e
     return r
@@ -327,6 +330,7 @@ def main():
     ap.add_argument("--meshes", nargs="+", default=DEFAULT_MESHES,
                     help="names (with or without .off) or paths, or `all-above N` "
                          "(every mesh of --mesh-dir with more than N faces)")
+    ap.add_argument("--exclude", default="", help="comma-separated mesh names to leave out")
     ap.add_argument("--energies", default="harmonic,conformal,symmetric-dirichlet,arap,"
                                           "arap-no-injective")
     ap.add_argument("--runs", type=int, default=3, help="runs per program (median)")
@@ -375,6 +379,8 @@ def main():
             if not os.path.exists(p):
                 sys.exit("error: mesh %s not found (looked for %s)" % (m, p))
             meshes.append(os.path.abspath(p))
+    excluded = {e[:-4] if e.endswith(".off") else e for e in a.exclude.split(",") if e}
+    meshes = [m for m in meshes if os.path.splitext(os.path.basename(m))[0] not in excluded]
     meshes.sort(key=faces_of)
 
     work = a.work or tempfile.mkdtemp(prefix="compare_paper_")
@@ -504,6 +510,9 @@ def main():
             if r[who + "_status"] != "ok":
                 print("failed: %s %s %s: %s" % (who, r["mesh"], r["energy"], r[who + "_status"]))
             ev = r.get(who + "_eval") or {}
+            if who == "ours" and any(x.get("uv_obj_exact") is False for x in r["ours_runs"]):
+                print("note: ours %s %s: uv.obj is not the exact map (mollified or a fallback; "
+                      "stats.json uv_obj_exact)" % (r["mesh"], r["energy"]))
             if ev.get("paper_reported_rel_diff", 0) > 1e-6:
                 print("note: paper %s %s: its own final energy %.10g differs from uv_energy.py's "
                       "on its output (converted) by %.2g" % (r["mesh"], r["energy"],
