@@ -257,6 +257,7 @@ def paper_run(a, mesh, method, out):
     os.makedirs(out)  # the paper's cli needs its output folder to exist
     name = os.path.splitext(os.path.basename(mesh))[0]
     r = run_timed(a.pin + [a.paper_cli, method, mesh, out], a.timeout, out + ".log")
+    r["out"] = out
     if r["status"] != "ok":
         r["detail"] = last_lines(out + ".log")
         return r
@@ -282,6 +283,7 @@ def our_run(a, mesh, args, out):
         shutil.rmtree(out)
     cmd = a.pin + [a.tool, mesh, "-o", out, "-q", "--uv-scale", "raw"] + args + a.our_args
     r = run_timed(cmd, a.timeout, out + ".log")
+    r["out"] = out
     if r["status"] != "ok":
         r["detail"] = last_lines(out + ".log")
         return r
@@ -456,6 +458,9 @@ def main():
                     rec["ours_eval"] = ev
                 except (RuntimeError, OSError, ValueError, subprocess.TimeoutExpired) as e:
                     rec["ours_eval"] = {"error": str(e)}
+            if not a.work:  # evaluated: free the scratch space of this row's runs
+                for r in paper_runs + ours_runs:
+                    shutil.rmtree(r.get("out", ""), ignore_errors=True)
             for who in ("paper", "ours"):
                 ev = rec[who + "_eval"]
                 good = ev and "error" not in ev
