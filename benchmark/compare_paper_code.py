@@ -27,12 +27,13 @@ checked on the `phase cpu` ratio.
 
 Energies: both outputs are evaluated by /work/shared/tools/uv_energy.py on the
 map each program renders on the input surface (the common subdivision: ours
-uv.obj, the paper's `MESH.int.ply` converted to OBJ), so both are one energy
-definition on one scale:
+uv.obj, or the input mesh when the result's triangulation is the input's; the
+paper's `MESH.int.ply` converted to OBJ), so both are one energy definition on
+one scale:
   harmonic   Dirichlet energy / UV area (both put the boundary on a circle by
              arc length, the paper radius 1, ours 0.5; the ratio removes r^2)
   conformal  uv_energy.py's conformal (E_D - A_uv) / A_uv (scale-free; the
-             paper's ASAP is 4x this per unit surface area)
+             paper's ASAP number is twice this per unit surface area)
   symmetric-dirichlet, arap: uv_energy.py's energy / surface area (2 resp. 0
              for an isometry; the paper's own numbers are twice these)
 Inverted triangles are counted on the intrinsic triangles of each result
@@ -44,7 +45,8 @@ unconstrained problem) against the same paper run as `arap`.
     benchmark/compare_paper_code.py --paper-cli /work/paper-build/build/apps/cli \\
         [--tool build/tools/intrinsic_parameterize] [--meshes NAME ... | all-above N]
         [--energies harmonic,conformal,symmetric-dirichlet,arap,arap-no-injective]
-        [--runs 3] [--timeout 1800] [--core 1|none] [--json FILE] [--markdown FILE]
+        [--exclude NAMES] [--runs 3] [--paper-runs N] [--timeout 1800] [--core 1|none]
+        [--our-args "..."] [--work DIR] [--json FILE] [--markdown FILE]
 """
 
 import argparse
@@ -111,9 +113,13 @@ def run_timed(cmd, timeout, log_path):
             out["cpu"] = ru.ru_utime + ru.ru_stime
             out["maxrss_mb"] = ru.ru_maxrss / 1024.0
 
-        th = threading.Thread(target=waiter)
+        th = threading.Thread(target=waiter, daemon=True)
         th.start()
-        th.join(timeout)
+        try:
+            th.join(timeout)
+        except KeyboardInterrupt:  # the child has its own session: stop it too
+            os.killpg(p.pid, signal.SIGKILL)
+            raise
         timed_out = th.is_alive()
         if timed_out:
             try:
@@ -391,7 +397,17 @@ def main():
           % (a.paper_cli, a.tool, " ".join(a.pin) or "no", a.runs, a.timeout, work))
     print("# load: %s" % open("/proc/loadavg").read().strip())
     sys.stdout.flush()
+    try:
+        compare(a, meshes, variants, work)
+    except KeyboardInterrupt:
+        sys.exit("interrupted")
+    finally:
+        if not a.work:
+            shutil.rmtree(work, ignore_errors=True)
 
+
+def compare(a, meshes, variants, work):
+    """Runs both programs on every mesh and energy variant and prints the table."""
     records = []
     paper_cache = {}  # (mesh, paper method) -> (runs, evaluation): arap variants share one
     for mesh in meshes:
@@ -553,8 +569,6 @@ def main():
             f.write("| " + " | ".join(head) + " |\n|" + "---|" * len(head) + "\n")
             for row in rows:
                 f.write("| " + " | ".join(row) + " |\n")
-    if not a.work:
-        shutil.rmtree(work, ignore_errors=True)
 
 
 if __name__ == "__main__":
