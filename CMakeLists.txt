@@ -15,6 +15,7 @@ option(IP_BUILD_EXAMPLES "Build the examples" ON)
 option(IP_BUILD_TOOLS "Build the command-line tool" ON)
 option(IP_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(IP_WITH_CHOLMOD "Use SuiteSparse CHOLMOD when it is found" ON)
+option(IP_WITH_TBB "Run the parallel parts with TBB when it is found" ON)
 option(IP_BUILD_PYTHON "Build the Python module when pybind11 is found" ON)
 option(IP_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 # Debian's interpreter, which has numpy (pybind11 would take the first python3 on PATH)
@@ -40,6 +41,22 @@ if(IP_WITH_CHOLMOD)
   endif()
 endif()
 
+# TBB is optional, found the CGAL way (CGAL 5.5's CGAL_TBB_support.cmake
+# makes the target CGAL::TBB_support, which defines CGAL_LINKED_WITH_TBB, the
+# macro the package's parallel loops test); without it everything runs
+# sequentially, with the same results.
+set(IP_HAVE_TBB OFF)
+if(IP_WITH_TBB)
+  find_package(TBB QUIET)
+  include(CGAL_TBB_support)
+  if(TARGET CGAL::TBB_support)
+    set(IP_HAVE_TBB ON)
+    message(STATUS "TBB found: parallel loops on (--threads)")
+  else()
+    message(STATUS "TBB not found: the package runs sequentially")
+  endif()
+endif()
+
 # The header-only package target.
 add_library(Intrinsic_parameterization INTERFACE)
 add_library(CGAL::Intrinsic_parameterization ALIAS Intrinsic_parameterization)
@@ -59,6 +76,12 @@ if(IP_HAVE_CHOLMOD)
   target_link_libraries(ip_internal_flags INTERFACE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
   target_compile_definitions(ip_internal_flags INTERFACE CGAL_IP_HAVE_CHOLMOD)
 endif()
+
+if(IP_HAVE_TBB)
+  target_link_libraries(ip_internal_flags INTERFACE CGAL::TBB_support)
+endif()
+# dlsym() of openblas_set_num_threads (internal/parallel.h)
+target_link_libraries(ip_internal_flags INTERFACE ${CMAKE_DL_LIBS})
 
 # libpng is optional: checker.png of the textured OBJ export (IO/checker_texture.h)
 find_package(PNG)
