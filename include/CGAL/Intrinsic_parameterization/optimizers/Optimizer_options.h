@@ -127,6 +127,28 @@ struct Optimizer_options {
   double gradient_tolerance = 0;
   /// The sparse SPD solver.
   Linear_solver linear_solver = Linear_solver::Automatic;
+  /// Threads of the parallel parts (per-face energy, gradient and Hessian
+  /// assembly, the ARAP local step, the line searches' energy and
+  /// orientation tests): 0 (default) all cores, 1 sequential, n at most n.
+  /// The results are bit-identical for every value (deterministic
+  /// reductions, see internal/parallel.h). The parallel loops need TBB
+  /// (`CGAL_LINKED_WITH_TBB`, CGAL's `CGAL::TBB_support` target); without it
+  /// everything runs sequentially, with the same results. `parameterize()`
+  /// and `parameterize_atlas()` apply this count to the whole run; the limit
+  /// holds process-wide while a call runs (`tbb::global_control`).
+  int threads = 0;
+  /// Threads of OpenBLAS, which CHOLMOD's supernodal factorization
+  /// (`Linear_solver::Cholmod_supernodal`) calls, while a call runs (the
+  /// process's count is restored afterwards; no effect with another BLAS or
+  /// solver: CHOLMOD simplicial and Eigen call no BLAS). 1 (default):
+  /// sequential BLAS, which keeps the results bit-identical for every
+  /// `threads`. 0: as many as `threads` (all cores for 0); n: n. Threaded
+  /// OpenBLAS is *not* bit-deterministic across thread counts: the supernodal
+  /// factorization's last bits change between 1 and 2 BLAS threads
+  /// (benchmark/README.md, "bench_threads"). The package never calls BLAS
+  /// inside its parallel loops, so the two thread pools do not oversubscribe
+  /// the cores.
+  int blas_threads = 1;
   /// Print one line per iteration to `log` (or `std::cout` when `log` is null).
   bool verbose = false;
   std::ostream* log = nullptr;
@@ -229,6 +251,14 @@ struct Optimizer_options {
     linear_solver = s;
     return *this;
   }
+  Optimizer_options& set_threads(int n) {
+    threads = n;
+    return *this;
+  }
+  Optimizer_options& set_blas_threads(int n) {
+    blas_threads = n;
+    return *this;
+  }
   Optimizer_options& set_verbose(bool v, std::ostream* os = nullptr) {
     verbose = v;
     log = os;
@@ -325,6 +355,11 @@ inline std::string optimizer_options_error(const Optimizer_options& o) {
   if (!finite_at_least(o.newton_regularization, 0))
     return option_error("Optimizer_options::newton_regularization", "finite and >= 0",
                         o.newton_regularization);
+  if (o.threads < 0)
+    return option_error("Optimizer_options::threads", ">= 0 (0: all cores)", o.threads);
+  if (o.blas_threads < 0)
+    return option_error("Optimizer_options::blas_threads", ">= 0 (0: as many as threads)",
+                        o.blas_threads);
   if (o.arap_anderson_depth < 0)
     return option_error("Optimizer_options::arap_anderson_depth", ">= 0", o.arap_anderson_depth);
   return std::string();
