@@ -32,6 +32,10 @@ such a J). Non-barrier energies are finite for every finite J.
 \cgalHasModel `CGAL::Intrinsic_parameterization::Symmetric_Dirichlet_energy`
 \cgalHasModel `CGAL::Intrinsic_parameterization::ARAP_energy`
 
+The member functions are called concurrently from several threads on one
+object (the per-face loops run in parallel with TBB, see
+`Optimizer_options::threads`): they must not modify shared state.
+
 \sa `CGAL::Intrinsic_parameterization::Isotropic_energy_base`
 \sa `CGAL::Intrinsic_parameterization::Rest_triangle`
 */

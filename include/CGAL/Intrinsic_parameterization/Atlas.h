@@ -228,6 +228,8 @@ Atlas_result<Point_3> parameterize_atlas(const CGAL::Surface_mesh<Point_3>& tm,
                                          const Atlas_options& options = Atlas_options(),
                                          const std::vector<bool>* seams = nullptr) {
   const internal::Default_subnormals_guard ieee_subnormals; // (internal/float_environment.h)
+  const internal::Thread_scope threads(options.parameterization.optimizer.threads,
+                                       options.parameterization.optimizer.blas_threads);
   typedef std::chrono::steady_clock Clock;
   auto seconds_since = [](Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();

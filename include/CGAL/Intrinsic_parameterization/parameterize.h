@@ -21,6 +21,7 @@
 #include <CGAL/Intrinsic_parameterization/energies/energy_traits.h>
 #include <CGAL/Intrinsic_parameterization/energies/triangle_energy.h>
 #include <CGAL/Intrinsic_parameterization/internal/float_environment.h>
+#include <CGAL/Intrinsic_parameterization/internal/parallel.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_workspace.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/optimize_positions.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/uv_map.h>
@@ -661,17 +662,20 @@ void extract_texture_data(const Intrinsic_triangulation<GeomTraits>& input,
   }
   if (!have_subdivision) res.textured_mesh_energy = evaluate_energy(energy, input, res.uv);
 
+  // (one value per face, in parallel: internal/parallel.h)
   const auto& m = tr.mesh();
+  typedef typename Intrinsic_triangulation<GeomTraits>::Triangle_mesh::Face_index Face_index;
   res.face_density.assign(m.number_of_faces(), std::numeric_limits<double>::quiet_NaN());
-  for (auto f : m.faces()) {
+  parallel_for_each_index(m.number_of_faces(), [&](std::size_t i) {
+    const Face_index f(static_cast<typename Face_index::size_type>(i));
+    if (m.is_removed(f)) return;
     const auto h = m.halfedge(f);
     const std::array<double, 3> L = tr.face_lengths(h);
     const Rest_triangle rest(L[0], L[1], L[2]);
-    if (rest.is_degenerate()) continue;
+    if (rest.is_degenerate()) return;
     const std::size_t a = m.source(h).idx(), b = m.target(h).idx(), c = m.target(m.next(h)).idx();
-    res.face_density[f.idx()] =
-        energy.density(triangle_jacobian(rest, res.uv[a], res.uv[b], res.uv[c]));
-  }
+    res.face_density[i] = energy.density(triangle_jacobian(rest, res.uv[a], res.uv[b], res.uv[c]));
+  });
   res.seconds_subdivision = seconds_since(t0);
 }
 
@@ -719,6 +723,8 @@ parameterize(Intrinsic_triangulation<GeomTraits>& tr, const DistortionEnergy& en
              const Parameterization_options& options = Parameterization_options()) {
   check_energy_is_supported<DistortionEnergy>();
   const internal::Default_subnormals_guard ieee_subnormals; // (internal/float_environment.h)
+  const internal::Thread_scope threads(options.optimizer.threads,
+                                       options.optimizer.blas_threads); // (internal/parallel.h)
   Parameterization_result<GeomTraits> res;
   res.energy_name = DistortionEnergy::name();
   res.energy_divided_by_uv_area = DistortionEnergy::report_divided_by_uv_area;

@@ -38,6 +38,7 @@
 #include <CGAL/Intrinsic_parameterization/energies/ARAP_barrier_energy.h>
 #include <CGAL/Intrinsic_parameterization/energies/ARAP_energy.h>
 #include <CGAL/Intrinsic_parameterization/energies/triangle_energy.h>
+#include <CGAL/Intrinsic_parameterization/internal/parallel.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Conformal_optimizer.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Newton_optimizer.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_options.h>
@@ -161,6 +162,20 @@ class ARAP_local_global {
       if (!(diagonal[i] > 0))
         return fail(m_r, Optimizer_status::UNCONSTRAINED_VERTEX,
                     "vertex " + std::to_string(m_free_vertex[i]));
+    // the corners (3 · face + k) around each vertex in face order, for the
+    // local step's sums (a counting sort)
+    m_corner_start.assign(n + 1, 0);
+    for (const Face_data& f : m_faces)
+      for (int k = 0; k < 3; ++k)
+        ++m_corner_start[f.v[k] + 1];
+    for (std::size_t v = 0; v < n; ++v)
+      m_corner_start[v + 1] += m_corner_start[v];
+    m_corners.resize(3 * m_faces.size());
+    std::vector<int> cursor(m_corner_start.begin(), m_corner_start.end() - 1);
+    for (std::size_t fi = 0; fi < m_faces.size(); ++fi)
+      for (int k = 0; k < 3; ++k)
+        m_corners[cursor[m_faces[fi].v[k]]++] = static_cast<int>(3 * fi + k);
+    m_C.resize(m_faces.size());
     return true;
   }
 
@@ -192,21 +207,28 @@ class ARAP_local_global {
     return true;
   }
 
-  // One local/global step from `from`: m_G = the global solution (free rows).
+  // One local/global step from `from`: m_G = the global solution (free
+  // rows). The local step runs in parallel over the faces, then each free
+  // row sums its faces' terms in face order (bit-identical for every
+  // thread count, see internal/parallel.h).
   bool local_global(const UV_map& from) {
-    m_rhs = m_rhs_pin;
-    for (std::size_t fi = 0; fi < m_faces.size(); ++fi) {
+    parallel_for_each_index(m_faces.size(), [&](std::size_t fi) {
       const Face_data& f = m_faces[fi];
-      if (f.rest.is_degenerate()) continue;
+      if (f.rest.is_degenerate()) return;
       const Eigen::Matrix2d J = triangle_jacobian(f.rest, from[f.v[0]], from[f.v[1]], from[f.v[2]]);
       const Eigen::Matrix2d R = ARAP_energy::closest_rotation(J);
       // d/dw_c of area·1/2|Bᵀw_c - R_c|² contributes area·B R_cᵀ to the rhs
-      const Eigen::Matrix<double, 3, 2> C = f.rest.area * (m_B[fi] * R.transpose());
-      for (int a = 0; a < 3; ++a) {
-        const int ra = m_free_index[f.v[a]];
-        if (ra >= 0) m_rhs.row(ra) += C.row(a);
+      m_C[fi] = f.rest.area * (m_B[fi] * R.transpose());
+    });
+    parallel_for_each_index(static_cast<std::size_t>(m_nf), [&](std::size_t i) {
+      const std::size_t v = m_free_vertex[i];
+      Eigen::Matrix<double, 1, 2> row = m_rhs_pin.row(static_cast<Eigen::Index>(i));
+      for (int cc = m_corner_start[v]; cc < m_corner_start[v + 1]; ++cc) {
+        const std::size_t fi = static_cast<std::size_t>(m_corners[cc] / 3);
+        if (!m_faces[fi].rest.is_degenerate()) row += m_C[fi].row(m_corners[cc] % 3);
       }
-    }
+      m_rhs.row(static_cast<Eigen::Index>(i)) = row;
+    });
     return (m_solver || factorize_laplacian()) && m_solver->solve(m_rhs, m_G);
   }
 
@@ -375,6 +397,8 @@ class ARAP_local_global {
   int m_nf = 0;
   std::vector<Eigen::Matrix<double, 3, 2>> m_B;
   std::vector<Eigen::Matrix3d> m_K;
+  std::vector<int> m_corner_start, m_corners;   // corners around each vertex
+  std::vector<Eigen::Matrix<double, 3, 2>> m_C; // the local step's rhs terms per face
   Eigen::MatrixXd m_rhs_pin, m_rhs, m_G;
   Sparse_spd_solver* m_solver = nullptr;
   // Anderson acceleration
@@ -432,6 +456,7 @@ class ARAP_local_global {
 template <class GT>
 Optimizer_result arap_local_global(const Intrinsic_triangulation<GT>& tr, UV_map& uv,
                                    const Optimizer_options& options = Optimizer_options()) {
+  const internal::Thread_scope threads(options.threads, options.blas_threads);
   return internal::ARAP_local_global<GT>(tr, uv, options).run();
 }
 

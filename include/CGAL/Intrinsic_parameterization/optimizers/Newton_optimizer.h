@@ -19,6 +19,7 @@
 #include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_parameterization/energies/Symmetric_Dirichlet_energy.h>
 #include <CGAL/Intrinsic_parameterization/energies/triangle_energy.h>
+#include <CGAL/Intrinsic_parameterization/internal/parallel.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_options.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_workspace.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Tutte_embedding.h>
@@ -71,29 +72,30 @@ inline double triangle_step_to_degeneracy(const Eigen::Vector2d& a, const Eigen:
 
 /// Smallest t > 0 with det(U + t dU) = 0 over all triangles, +inf if none
 /// (U = [u_j - u_i, u_k - u_i], dU the same for the packed direction `d`).
+/// (In parallel: a minimum does not depend on the order.)
 inline double max_step_to_degeneracy(const std::vector<Face_data>& faces, const UV_map& uv,
                                      const Eigen::VectorXd& d) {
-  double t_min = std::numeric_limits<double>::infinity();
-  for (const Face_data& f : faces) {
-    const double t =
-        triangle_step_to_degeneracy(uv[f.v[0]], uv[f.v[1]], uv[f.v[2]], d.segment<2>(2 * f.v[0]),
-                                    d.segment<2>(2 * f.v[1]), d.segment<2>(2 * f.v[2]));
-    if (t < t_min) t_min = t;
-  }
-  return t_min;
+  return deterministic_reduce(
+      faces.size(), std::numeric_limits<double>::infinity(),
+      [&](std::size_t i) {
+        const Face_data& f = faces[i];
+        return triangle_step_to_degeneracy(uv[f.v[0]], uv[f.v[1]], uv[f.v[2]],
+                                           d.segment<2>(2 * f.v[0]), d.segment<2>(2 * f.v[1]),
+                                           d.segment<2>(2 * f.v[2]));
+      },
+      [](double t_min, double t) { return t < t_min ? t : t_min; });
 }
 
-/// Every UV triangle is positively oriented (exact predicate).
+/// Every UV triangle is positively oriented (exact predicate; in parallel).
 inline bool all_positively_oriented(const std::vector<Face_data>& faces, const UV_map& uv) {
   typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
   typedef K::Point_2 P;
   const K::Orientation_2 orientation = K().orientation_2_object();
-  for (const Face_data& f : faces) {
+  return !parallel_any_of(faces.size(), [&](std::size_t i) {
+    const Face_data& f = faces[i];
     const Eigen::Vector2d &a = uv[f.v[0]], &b = uv[f.v[1]], &c = uv[f.v[2]];
-    if (orientation(P(a.x(), a.y()), P(b.x(), b.y()), P(c.x(), c.y())) != CGAL::POSITIVE)
-      return false;
-  }
-  return true;
+    return orientation(P(a.x(), a.y()), P(b.x(), b.y()), P(c.x(), c.y())) != CGAL::POSITIVE;
+  });
 }
 
 /// The start of an iterative free-boundary optimizer without an initial
@@ -180,20 +182,30 @@ class Projected_newton {
   Face_matrix_assembler<2>& hessian() { return m_ws.newton.matrix(); }
   Sparse_spd_solver& solver() { return m_ws.newton.solver(); }
 
-  // H (PSD-projected per triangle or not) and g at the current UVs.
+  // H (PSD-projected per triangle or not) and g at the current UVs: the
+  // per-face terms in parallel, each sum in face order (bit-identical for
+  // every thread count; see Face_matrix_assembler::assemble()).
   void assemble(bool project) {
     Face_matrix_assembler<2>& H = hessian();
-    H.set_zero();
-    m_g.setZero();
-    for (std::size_t fi = 0; fi < m_faces.size(); ++fi) {
+    m_face_gradient.resize(m_faces.size());
+    H.assemble(m_faces.size(), [&](std::size_t fi, Eigen::Matrix<double, 6, 6>& K) {
       const Face_data& f = m_faces[fi];
-      if (f.rest.is_degenerate()) continue;
+      if (f.rest.is_degenerate()) return false;
       const Eigen::Vector2d &a = m_uv[f.v[0]], &b = m_uv[f.v[1]], &c = m_uv[f.v[2]];
-      H.add(fi, triangle_energy_hessian(m_energy, f.rest, a, b, c, project));
-      const Eigen::Matrix<double, 6, 1> gf = triangle_energy_gradient(m_energy, f.rest, a, b, c);
-      for (int k = 0; k < 3; ++k)
-        m_g.block<2, 1>(2 * f.v[k], 0) += gf.segment<2>(2 * k);
-    }
+      K = triangle_energy_hessian(m_energy, f.rest, a, b, c, project);
+      m_face_gradient[fi] = triangle_energy_gradient(m_energy, f.rest, a, b, c);
+      return true;
+    });
+    const std::vector<int>&start = H.corner_start(), &corners = H.corners();
+    parallel_for_each_index(m_n, [&](std::size_t v) {
+      Eigen::Vector2d g(0, 0);
+      for (int cc = start[v]; cc < start[v + 1]; ++cc) {
+        const std::size_t fi = static_cast<std::size_t>(corners[cc] / 3);
+        if (!m_faces[fi].rest.is_degenerate())
+          g += m_face_gradient[fi].segment<2>(2 * (corners[cc] % 3));
+      }
+      m_g.block<2, 1>(2 * v, 0) = g;
+    });
   }
 
   // Factorizes H + mu diag(H), with a floor for rows whose diagonal
@@ -229,8 +241,8 @@ class Projected_newton {
 
   // out = uv + t d
   void move_along_direction(double t, UV_map& out) const {
-    for (std::size_t v = 0; v < m_n; ++v)
-      out[v] = m_uv[v] + t * m_d.block<2, 1>(2 * v, 0);
+    parallel_for_each_index(
+        m_n, [&](std::size_t v) { out[v] = m_uv[v] + t * m_d.block<2, 1>(2 * v, 0); });
   }
 
   // Backtracking from `t` (halved up to 64 times) until the Armijo condition
@@ -365,6 +377,7 @@ class Projected_newton {
   int m_n2 = 0;
   Eigen::MatrixXd m_g, m_d; // gradient, direction
   std::vector<double> m_diag;
+  std::vector<Eigen::Matrix<double, 6, 1>> m_face_gradient; // assemble()'s per-face gradients
   UV_map m_trial, m_extra; // line search and extrapolation iterates
   double m_mu = 0;         // regularization of the last factorization
   double m_t_assemble = 0, m_t_factor = 0, m_t_search = 0; // seconds, for the verbose log
@@ -410,6 +423,7 @@ template <class DistortionEnergy, class GT>
 Optimizer_result minimize_projected_newton(const DistortionEnergy& energy,
                                            const Intrinsic_triangulation<GT>& tr, UV_map& uv,
                                            const Optimizer_options& options = Optimizer_options()) {
+  const internal::Thread_scope threads(options.threads, options.blas_threads);
   return internal::Projected_newton<DistortionEnergy, GT>(energy, tr, uv, options).run();
 }
 

@@ -20,6 +20,7 @@
 #define CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_INJECTIVE_LINE_SEARCH_H
 
 #include <CGAL/Intrinsic_parameterization/energies/triangle_energy.h>
+#include <CGAL/Intrinsic_parameterization/internal/parallel.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Newton_optimizer.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/uv_map.h>
 
@@ -63,9 +64,9 @@ bool bounded_step_along(const std::vector<Face_data>& faces, const UV_map& from,
   t = std::min(1.0, fraction * max_step_to_degeneracy(faces, from, d));
   out.resize(from.size());
   for (int halvings = 0; halvings <= 40 && t > 0; ++halvings, t *= 0.5) {
-    for (std::size_t v = 0; v < from.size(); ++v)
-      out[v] = from[v] + t * d.segment<2>(2 * v);
-    if (!all_positively_oriented(faces, out)) continue;
+    parallel_for_each_index(from.size(),
+                            [&](std::size_t v) { out[v] = from[v] + t * d.segment<2>(2 * v); });
+    if (!all_positively_oriented(faces, out)) continue; // (the tests run in parallel)
     E = energy(out);
     if (E <= E_max) return true;
   }

@@ -11,6 +11,7 @@
 
 #include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_parameterization/energies/energy_traits.h>
+#include <CGAL/Intrinsic_parameterization/internal/parallel.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/ARAP_optimizer.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Conformal_optimizer.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Harmonic_optimizer.h>
@@ -40,6 +41,8 @@ Optimizer_result optimize_positions(const DistortionEnergy& energy,
                                     const Intrinsic_triangulation<GT>& tr, UV_map& uv,
                                     const Optimizer_options& options = Optimizer_options()) {
   check_energy_is_supported<DistortionEnergy>();
+  const internal::Thread_scope threads(
+      options.threads, options.blas_threads); // (every optimizer, the direct solves too)
   typedef Energy_traits<DistortionEnergy> Traits;
   if constexpr (Traits::optimizer == Optimizer_kind::Fixed_boundary_linear) {
     if constexpr (Traits::structure == Energy_structure::Dirichlet)

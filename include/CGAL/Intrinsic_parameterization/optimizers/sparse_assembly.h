@@ -13,6 +13,7 @@
 #ifndef CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_SPARSE_ASSEMBLY_H
 #define CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_SPARSE_ASSEMBLY_H
 
+#include <CGAL/Intrinsic_parameterization/internal/parallel.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/linear_solver.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/uv_map.h>
 
@@ -141,6 +142,49 @@ class Face_matrix_assembler {
 
   void set_zero() { std::fill(values(), values() + m_matrix.nonZeros(), 0.0); }
 
+  /// Sets the matrix to the sum of the local matrices of faces [0, `nf`),
+  /// where `local(fi, K)` writes face fi's into K and returns true, or
+  /// returns false for a face that adds nothing. The local matrices are
+  /// computed in parallel (internal/parallel.h), kept per face, then
+  /// gathered column by column in parallel, each entry summing its terms in
+  /// increasing face order: the same operations, in the same order, as
+  /// `set_zero()` followed by `add()` for every face in index order, so the
+  /// values are bit-identical to that and for every thread count. (The
+  /// per-face buffer costs N² doubles a face; a scatter from several
+  /// threads would need atomics on doubles, whose order is not fixed.)
+  template <class Local>
+  void assemble(std::size_t nf, const Local& local) {
+    CGAL_precondition(nf == m_face_vertices.size());
+    m_local.resize(nf);
+    m_has_local.resize(nf);
+    parallel_for_each_index(nf, [&](std::size_t fi) { m_has_local[fi] = local(fi, m_local[fi]); });
+    const int* outer = m_matrix.outerIndexPtr();
+    double* v = values();
+    const std::size_t nv = m_free.size() / D;
+    parallel_for_ranges(nv, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t w = begin; w < end; ++w)
+        for (int c = 0; c < D; ++c) {
+          const int col = m_free[D * w + c];
+          if (col < 0) continue;
+          std::fill(v + outer[col], v + outer[col + 1], 0.0);
+          for (int cc = m_corner_start[w]; cc < m_corner_start[w + 1]; ++cc) {
+            const std::size_t fi = static_cast<std::size_t>(m_corners[cc] / 3);
+            if (!m_has_local[fi]) continue;
+            const int b = D * (m_corners[cc] % 3) + c;
+            const int* s = &m_scatter[fi * N * N + b * N];
+            const Local_matrix& K = m_local[fi];
+            for (int a = 0; a < N; ++a)
+              if (s[a] >= 0) v[s[a]] += K(a, b);
+          }
+        }
+    });
+  }
+
+  /// The corners (3 · face + corner) around vertex `w`, in increasing face
+  /// order: [corners() + corner_start()[w], corners() + corner_start()[w + 1]).
+  const std::vector<int>& corner_start() const { return m_corner_start; }
+  const std::vector<int>& corners() const { return m_corners; }
+
   /// Adds the local matrix of face `fi` (rows/columns in the order of
   /// its corners, D coordinates each).
   void add(std::size_t fi, const Local_matrix& K) {
@@ -189,6 +233,9 @@ class Face_matrix_assembler {
 
   std::vector<int> m_free;
   Sparse_matrix m_matrix;
+  // assemble()'s local matrices and whether each face has one
+  std::vector<Local_matrix> m_local;
+  std::vector<char> m_has_local;
   std::vector<int> m_scatter;
   std::vector<int> m_diagonal;
   // initialize()'s buffers

@@ -14,6 +14,7 @@
 
 #include <CGAL/Intrinsic_parameterization/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_parameterization/energies/triangle_energy.h>
+#include <CGAL/Intrinsic_parameterization/internal/parallel.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_options.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -140,21 +141,31 @@ Orientation_count count_inverted_triangles(const Intrinsic_triangulation<GT>& tr
   const K::Orientation_2 orientation = K().orientation_2_object();
   const auto& m = tr.mesh();
   CGAL_precondition(uv.size() == m.number_of_vertices());
-  Orientation_count c;
-  for (auto f : m.faces()) {
-    const auto h = m.halfedge(f);
-    const Eigen::Vector2d& a = uv[m.source(h).idx()];
-    const Eigen::Vector2d& b = uv[m.target(h).idx()];
-    const Eigen::Vector2d& d = uv[m.target(m.next(h)).idx()];
-    const CGAL::Orientation o = orientation(P(a.x(), a.y()), P(b.x(), b.y()), P(d.x(), d.y()));
-    if (o == CGAL::POSITIVE) continue;
-    if (o == CGAL::NEGATIVE)
-      ++c.inverted;
-    else
-      ++c.degenerate;
-    if (c.first_bad_face == static_cast<std::size_t>(-1)) c.first_bad_face = f.idx();
-  }
-  return c;
+  typedef typename Intrinsic_triangulation<GT>::Triangle_mesh::Face_index Face_index;
+  // (in parallel: counts add, the first bad face is the smallest index)
+  return internal::deterministic_reduce(
+      m.number_of_faces() + m.number_of_removed_faces(), Orientation_count(),
+      [&](std::size_t i) {
+        Orientation_count c;
+        const Face_index f(static_cast<typename Face_index::size_type>(i));
+        if (m.is_removed(f)) return c;
+        const auto h = m.halfedge(f);
+        const Eigen::Vector2d& a = uv[m.source(h).idx()];
+        const Eigen::Vector2d& b = uv[m.target(h).idx()];
+        const Eigen::Vector2d& d = uv[m.target(m.next(h)).idx()];
+        const CGAL::Orientation o = orientation(P(a.x(), a.y()), P(b.x(), b.y()), P(d.x(), d.y()));
+        if (o == CGAL::POSITIVE) return c;
+        (o == CGAL::NEGATIVE ? c.inverted : c.degenerate) = 1;
+        c.first_bad_face = i;
+        return c;
+      },
+      [](const Orientation_count& x, const Orientation_count& y) {
+        Orientation_count c;
+        c.inverted = x.inverted + y.inverted;
+        c.degenerate = x.degenerate + y.degenerate;
+        c.first_bad_face = (std::min)(x.first_bad_face, y.first_bad_face);
+        return c;
+      });
 }
 
 /// \ingroup PkgIntrinsicParameterizationOptimizers
@@ -243,27 +254,45 @@ double reported_energy(double raw, double uv_area) {
   return DistortionEnergy::report_divided_by_uv_area ? raw / uv_area : raw;
 }
 
+// The sums of (energy, UV area) over `n` faces, `terms(i)` giving face i's,
+// in the fixed blocked order of `deterministic_reduce()`: every energy sum of
+// the package goes through it, so they agree to the bit for every thread count.
+template <class Terms>
+Energy_value sum_energy_terms(std::size_t n, const Terms& terms) {
+  const Eigen::Vector2d s = deterministic_reduce(
+      n, Eigen::Vector2d(0, 0), terms,
+      [](const Eigen::Vector2d& x, const Eigen::Vector2d& y) -> Eigen::Vector2d { return x + y; });
+  Energy_value e;
+  e.raw = s[0];
+  e.uv_area = s[1];
+  return e;
+}
+
 template <class DistortionEnergy>
 Energy_value evaluate_energy(const DistortionEnergy& energy, const std::vector<Face_data>& faces,
                              const UV_map& uv) {
-  Energy_value e;
-  for (const Face_data& f : faces) {
+  Energy_value e = sum_energy_terms(faces.size(), [&](std::size_t i) {
+    const Face_data& f = faces[i];
     const Eigen::Vector2d &a = uv[f.v[0]], &b = uv[f.v[1]], &c = uv[f.v[2]];
-    e.raw += triangle_energy(energy, f.rest, a, b, c);
-    e.uv_area += triangle_uv_area(f.rest, a, b, c);
-  }
+    return Eigen::Vector2d(triangle_energy(energy, f.rest, a, b, c),
+                           triangle_uv_area(f.rest, a, b, c));
+  });
   e.reported = reported_energy<DistortionEnergy>(e.raw, e.uv_area);
   return e;
 }
 
-/// Raw energy only (+infinity as soon as a barrier triangle is infinite).
+/// Raw energy only (+infinity as soon as a barrier triangle is infinite);
+/// the same sum as `evaluate_energy().raw`, to the bit.
 template <class DistortionEnergy>
 double raw_energy(const DistortionEnergy& energy, const std::vector<Face_data>& faces,
                   const UV_map& uv) {
-  double E = 0;
-  for (const Face_data& f : faces)
-    E += triangle_energy(energy, f.rest, uv[f.v[0]], uv[f.v[1]], uv[f.v[2]]);
-  return E;
+  return deterministic_reduce(
+      faces.size(), 0.0,
+      [&](std::size_t i) {
+        const Face_data& f = faces[i];
+        return triangle_energy(energy, f.rest, uv[f.v[0]], uv[f.v[1]], uv[f.v[2]]);
+      },
+      [](double x, double y) { return x + y; });
 }
 
 template <class DistortionEnergy>
@@ -294,18 +323,21 @@ template <class DistortionEnergy, class GT>
 Energy_value evaluate_energy(const DistortionEnergy& energy, const Intrinsic_triangulation<GT>& tr,
                              const UV_map& uv) {
   // one face at a time (same terms, same order as on `internal::face_data(tr)`)
+  // (removed faces add zeros)
   const auto& m = tr.mesh();
   CGAL_precondition(uv.size() == m.number_of_vertices());
-  Energy_value e;
-  for (auto f : m.faces()) {
-    const auto h = m.halfedge(f);
-    const std::array<double, 3> L = tr.face_lengths(h);
-    const Rest_triangle t(L[0], L[1], L[2]);
-    const Eigen::Vector2d &a = uv[m.source(h).idx()], &b = uv[m.target(h).idx()],
-                          &c = uv[m.target(m.next(h)).idx()];
-    e.raw += triangle_energy(energy, t, a, b, c);
-    e.uv_area += triangle_uv_area(t, a, b, c);
-  }
+  typedef typename Intrinsic_triangulation<GT>::Triangle_mesh::Face_index Face_index;
+  Energy_value e = internal::sum_energy_terms(
+      m.number_of_faces() + m.number_of_removed_faces(), [&](std::size_t i) {
+        const Face_index f(static_cast<typename Face_index::size_type>(i));
+        if (m.is_removed(f)) return Eigen::Vector2d(0, 0);
+        const auto h = m.halfedge(f);
+        const std::array<double, 3> L = tr.face_lengths(h);
+        const Rest_triangle t(L[0], L[1], L[2]);
+        const Eigen::Vector2d &a = uv[m.source(h).idx()], &b = uv[m.target(h).idx()],
+                              &c = uv[m.target(m.next(h)).idx()];
+        return Eigen::Vector2d(triangle_energy(energy, t, a, b, c), triangle_uv_area(t, a, b, c));
+      });
   e.reported = internal::reported_energy<DistortionEnergy>(e.raw, e.uv_area);
   return e;
 }
