@@ -113,6 +113,8 @@ struct Cli_options {
   std::string seams_path;                     ///< --seams FILE
   bool fit_unit_square = true;                ///< --uv-scale fit (default) or raw
   double time_limit = 0;                      ///< --time-limit SECONDS (0: none)
+  int threads = 0;                            ///< --threads N (0: all cores)
+  int blas_threads = 1;                       ///< --blas-threads N (0: as --threads)
   std::vector<std::string> ignored;           ///< flip options given with --no-flips
   std::vector<std::string> ignored_by_energy; ///< options that only apply to other energies
 };
@@ -240,6 +242,14 @@ po::options_description visible_options() {
      "stop after about SECONDS (0 = no limit, the default) and write the best result so far "
      "(exit status 4, stats.json status \"stopped\"); SIGINT (Ctrl-C) and SIGTERM stop the "
      "same way. Results are deterministic only without a time limit")
+    ("threads", po::value<std::string>()->value_name("N"),
+     "threads of the parallel parts (energy, gradient and Hessian assembly, ARAP's local "
+     "step, the line searches): 0 = all cores (default), 1 = sequential. The results are "
+     "bit-identical for every N")
+    ("blas-threads", po::value<std::string>()->value_name("N"),
+     "threads of OpenBLAS in CHOLMOD's supernodal solver (the default solver, CHOLMOD "
+     "simplicial, calls no BLAS): 1 (default) keeps the results bit-identical for every "
+     "--threads; 0 = as many as --threads; threaded OpenBLAS changes the last bits")
     ("quiet,q", "print nothing on success, no progress (errors still go to stderr)");
   // clang-format on
   return d;
@@ -370,6 +380,12 @@ Cli_options parse_command_line(int argc, char** argv, bool& help) {
   o.quiet = vm.count("quiet") > 0;
   if (vm.count("time-limit"))
     o.time_limit = parse_nonnegative("time-limit", vm["time-limit"].as<std::string>());
+  if (vm.count("threads"))
+    o.threads =
+        static_cast<int>(parse_unsigned("threads", vm["threads"].as<std::string>(), 0, 65536));
+  if (vm.count("blas-threads"))
+    o.blas_threads = static_cast<int>(
+        parse_unsigned("blas-threads", vm["blas-threads"].as<std::string>(), 0, 65536));
   return o;
 }
 
@@ -502,6 +518,8 @@ IP::Parameterization_options make_options(const Cli_options& cli) {
   o.optimizer.max_iterations = cli.max_iterations;
   o.optimizer.injective = injective_mode(cli);
   o.optimizer.relative_energy_tolerance = cli.tolerance;
+  o.optimizer.threads = cli.threads;
+  o.optimizer.blas_threads = cli.blas_threads;
   o.validation.allow_degenerate_faces = cli.allow_degenerate;
   o.validation.strict = cli.strict;
   o.set_mollify(cli.mollify);
