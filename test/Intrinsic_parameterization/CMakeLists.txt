@@ -61,6 +61,44 @@ if(TARGET test_alternation)
            COMMAND ${CMAKE_COMMAND} -E compare_files ${_ip_fp}_filtered.txt ${_ip_fp}_exact.txt)
   set_tests_properties(exact_predicates_same_flip_decisions PROPERTIES LABELS "unit"
                        FIXTURES_REQUIRED flip_decisions)
+  # With TBB, a third build without it (CGAL_LINKED_WITH_TBB undefined after
+  # CGAL::TBB_support's -D: the sequential path of internal/parallel.h) must
+  # make the same decisions, bit for bit, as the parallel one, on the
+  # repository meshes and on a refinement large enough to split every loop.
+  if(IP_HAVE_TBB)
+    ip_test_executable(test_alternation_sequential test_alternation.cpp)
+    target_compile_options(test_alternation_sequential PRIVATE -UCGAL_LINKED_WITH_TBB)
+    target_compile_definitions(test_alternation_sequential PRIVATE
+                               IP_FINGERPRINT_FILE="${_ip_fp}_sequential.txt"
+                               IP_REFINED_FINGERPRINT_FILE="${_ip_fp}_refined_sequential.txt")
+    target_compile_definitions(test_alternation PRIVATE
+                               IP_REFINED_FINGERPRINT_FILE="${_ip_fp}_refined_parallel.txt")
+    foreach(flavour parallel sequential)
+      set(exe test_alternation)
+      if(flavour STREQUAL "sequential")
+        set(exe test_alternation_sequential)
+        add_test(NAME flip_decisions_sequential
+                 COMMAND ${exe} --run_test=flip_decisions_fingerprint --log_level=test_suite
+                         --report_level=short)
+        set_tests_properties(flip_decisions_sequential PROPERTIES LABELS "unit"
+                             FIXTURES_SETUP flip_decisions)
+      endif()
+      add_test(NAME refined_fingerprint_${flavour}
+               COMMAND ${exe} --run_test=refined_mesh_fingerprint --log_level=test_suite
+                       --report_level=short)
+      set_tests_properties(refined_fingerprint_${flavour} PROPERTIES LABELS "unit"
+                           FIXTURES_SETUP flip_decisions)
+    endforeach()
+    add_test(NAME sequential_build_same_flip_decisions
+             COMMAND ${CMAKE_COMMAND} -E compare_files ${_ip_fp}_filtered.txt
+                     ${_ip_fp}_sequential.txt)
+    add_test(NAME sequential_build_same_refined_fingerprint
+             COMMAND ${CMAKE_COMMAND} -E compare_files ${_ip_fp}_refined_parallel.txt
+                     ${_ip_fp}_refined_sequential.txt)
+    set_tests_properties(sequential_build_same_flip_decisions
+                         sequential_build_same_refined_fingerprint PROPERTIES LABELS "unit"
+                         FIXTURES_REQUIRED flip_decisions)
+  endif()
 endif()
 
 # The test replaying fuzzer findings (data/fuzz/) uses the fuzz target's

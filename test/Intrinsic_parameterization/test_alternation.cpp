@@ -18,6 +18,7 @@
 #include <CGAL/Intrinsic_parameterization/parameterize.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 
 #include "test_support.h"
@@ -244,51 +245,78 @@ bool same_bits(double a, double b) {
   return bits(a) == bits(b);
 }
 
-// Two parameterize() runs in one process, same input and options: UVs,
-// energies, records and the final triangulation equal bit for bit (as bit
-// patterns, so that even a sign of zero would count). Nothing is multi-threaded yet;
-// a parallel solver or flip pass must keep this test passing.
-// (cli_determinism_<energy> checks the same across two processes.)
+// parameterize() runs in one process, same input and options, with 1, 2
+// and 4 threads (Optimizer_options::threads): UVs, energies, records and the
+// final triangulation equal bit for bit (as bit patterns, so that even a
+// sign of zero would count). The parallel loops (internal/parallel.h) split
+// work into blocks of 1024 faces, so the meshes include a 9k-face Loop
+// refinement of cgal_nefertiti, on which each loop has several blocks; the
+// reductions use a partition fixed by the size, so the thread count must
+// not show. (cli_determinism_<energy> checks the same across processes and
+// thread counts; sequential_build_same_flip_decisions, the build without
+// TBB.)
 template <class Energy>
-void check_determinism(const std::string& name) {
-  const Mesh mesh = ip_test::load(ip_test::repo_mesh(name));
-  IP::Parameterization_result<> r[2];
-  for (IP::Parameterization_result<>& x : r) {
+void check_determinism(const std::string& name, const Mesh& mesh) {
+  const int threads[3] = {1, 2, 4};
+  IP::Parameterization_result<> r[3];
+  for (int k = 0; k < 3; ++k) {
     Tr tr(mesh);
-    x = IP::parameterize(tr, Energy(), IP::UV_map());
-    BOOST_TEST_REQUIRE(x.ok(), name << ": " << x.message);
+    IP::Parameterization_options o;
+    o.optimizer.threads = threads[k];
+    r[k] = IP::parameterize(tr, Energy(), IP::UV_map(), o);
+    BOOST_TEST_REQUIRE(r[k].ok(), name << ": " << r[k].message);
   }
-  const auto &a = r[0], &b = r[1];
-  BOOST_TEST(same_bits(a.energy, b.energy), name << ": " << a.energy << " vs " << b.energy);
-  BOOST_TEST(same_bits(a.raw_energy, b.raw_energy));
-  BOOST_TEST(same_bits(a.uv_area, b.uv_area));
-  BOOST_TEST(a.alternation.total_flips == b.alternation.total_flips);
-  BOOST_TEST(a.position_iterations == b.position_iterations);
-  BOOST_TEST_REQUIRE(a.alternation.iterations.size() == b.alternation.iterations.size());
-  for (std::size_t k = 0; k < a.alternation.iterations.size(); ++k) {
-    const auto &x = a.alternation.iterations[k], &y = b.alternation.iterations[k];
-    BOOST_TEST(same_bits(x.energy_after_positions, y.energy_after_positions), name << " " << k);
-    BOOST_TEST(same_bits(x.energy_after_flips, y.energy_after_flips), name << " " << k);
+  for (int k = 1; k < 3; ++k) {
+    const auto &a = r[0], &b = r[k];
+    const std::string what = name + " (1 vs " + std::to_string(threads[k]) + " threads)";
+    BOOST_TEST(same_bits(a.energy, b.energy), what << ": " << a.energy << " vs " << b.energy);
+    BOOST_TEST(same_bits(a.raw_energy, b.raw_energy), what);
+    BOOST_TEST(same_bits(a.uv_area, b.uv_area), what);
+    BOOST_TEST(same_bits(a.textured_mesh_energy.raw, b.textured_mesh_energy.raw), what);
+    BOOST_TEST(a.alternation.total_flips == b.alternation.total_flips, what);
+    BOOST_TEST(a.position_iterations == b.position_iterations, what);
+    BOOST_TEST_REQUIRE(a.alternation.iterations.size() == b.alternation.iterations.size());
+    for (std::size_t i = 0; i < a.alternation.iterations.size(); ++i) {
+      const auto &x = a.alternation.iterations[i], &y = b.alternation.iterations[i];
+      BOOST_TEST(same_bits(x.energy_after_positions, y.energy_after_positions), what << " " << i);
+      BOOST_TEST(same_bits(x.energy_after_flips, y.energy_after_flips), what << " " << i);
+    }
+    BOOST_TEST_REQUIRE(a.uv.size() == b.uv.size());
+    std::size_t uv_differ = 0;
+    for (std::size_t i = 0; i < a.uv.size(); ++i)
+      uv_differ +=
+          same_bits(a.uv[i].x(), b.uv[i].x()) && same_bits(a.uv[i].y(), b.uv[i].y()) ? 0 : 1;
+    BOOST_TEST(uv_differ == 0u, what << ": " << uv_differ << " UVs differ");
+    const auto &ma = a.triangulation->mesh(), &mb = b.triangulation->mesh();
+    BOOST_TEST_REQUIRE(ma.number_of_halfedges() == mb.number_of_halfedges());
+    std::size_t tr_differ = 0;
+    for (auto h : ma.halfedges())
+      tr_differ += ma.target(h) == mb.target(h) &&
+                           same_bits(a.triangulation->length(h), b.triangulation->length(h))
+                       ? 0
+                       : 1;
+    BOOST_TEST(tr_differ == 0u, what << ": " << tr_differ << " halfedges differ");
   }
-  BOOST_TEST_REQUIRE(a.uv.size() == b.uv.size());
-  std::size_t uv_differ = 0;
-  for (std::size_t i = 0; i < a.uv.size(); ++i)
-    uv_differ += same_bits(a.uv[i].x(), b.uv[i].x()) && same_bits(a.uv[i].y(), b.uv[i].y()) ? 0 : 1;
-  BOOST_TEST(uv_differ == 0u, name << ": " << uv_differ << " UVs differ");
-  const auto &ma = a.triangulation->mesh(), &mb = b.triangulation->mesh();
-  BOOST_TEST_REQUIRE(ma.number_of_halfedges() == mb.number_of_halfedges());
-  std::size_t tr_differ = 0;
-  for (auto h : ma.halfedges())
-    tr_differ += ma.target(h) == mb.target(h) &&
-                         same_bits(a.triangulation->length(h), b.triangulation->length(h))
-                     ? 0
-                     : 1;
-  BOOST_TEST(tr_differ == 0u, name << ": " << tr_differ << " halfedges differ");
-  BOOST_TEST_MESSAGE(Energy::name() << " " << name << ": energy " << a.energy << ", flips "
-                                    << a.alternation.total_flips);
+  BOOST_TEST_MESSAGE(Energy::name()
+                     << " " << name << " (" << mesh.number_of_faces() << " faces): energy "
+                     << r[0].energy << ", flips " << r[0].alternation.total_flips << ", "
+                     << r[0].position_iterations << " position iterations");
 }
 
-const std::vector<std::string> kDeterminismMeshes = {"cgal_nefertiti", "optcuts_cat"};
+// The meshes of the determinism test: two repository meshes as they are,
+// and cgal_nefertiti refined twice by Loop subdivision (562 -> 8992 faces).
+const std::vector<std::pair<std::string, Mesh>>& determinism_meshes() {
+  static const std::vector<std::pair<std::string, Mesh>> meshes = [] {
+    std::vector<std::pair<std::string, Mesh>> m;
+    for (const std::string name : {"cgal_nefertiti", "optcuts_cat"})
+      m.emplace_back(name, ip_test::load(ip_test::repo_mesh(name)));
+    Mesh fine = m.front().second;
+    CGAL::Subdivision_method_3::Loop_subdivision(fine, CGAL::parameters::number_of_iterations(2));
+    m.emplace_back("cgal_nefertiti_loop2", fine);
+    return m;
+  }();
+  return meshes;
+}
 
 } // namespace
 
@@ -297,8 +325,10 @@ typedef std::tuple<IP::Harmonic_energy, IP::Conformal_energy, IP::Symmetric_Diri
     All_energies;
 
 BOOST_AUTO_TEST_CASE_TEMPLATE(determinism_of_each_energy, Energy, All_energies) {
-  for (const std::string& name : kDeterminismMeshes)
-    check_determinism<Energy>(name);
+  BOOST_TEST_MESSAGE("parallel loops: " << (IP::internal::have_parallel_loops() ? "TBB" : "none")
+                                        << ", OpenBLAS threads " << IP::internal::blas_threads());
+  for (const auto& m : determinism_meshes())
+    check_determinism<Energy>(m.first, m.second);
 }
 
 #ifdef IP_FINGERPRINT_FILE
@@ -366,6 +396,24 @@ BOOST_AUTO_TEST_CASE(flip_decisions_fingerprint) {
     fingerprint<IP::Symmetric_Dirichlet_energy>(name, mesh, out);
     fingerprint<IP::ARAP_energy>(name, mesh, out);
   }
+  BOOST_TEST(out.good());
+}
+#endif
+
+#if defined(IP_REFINED_FINGERPRINT_FILE) && defined(IP_FINGERPRINT_FILE)
+// The fingerprint of every energy on the 9k-face refinement of the
+// determinism test, written to IP_REFINED_FINGERPRINT_FILE by the TBB build
+// (all cores) and by test_alternation_sequential (built without TBB); the
+// CTest test sequential_build_same_refined_fingerprint compares the two.
+BOOST_AUTO_TEST_CASE(refined_mesh_fingerprint) {
+  BOOST_TEST_MESSAGE("parallel loops: " << (IP::internal::have_parallel_loops() ? "TBB" : "none"));
+  std::ofstream out(IP_REFINED_FINGERPRINT_FILE);
+  BOOST_TEST_REQUIRE(out.good(), IP_REFINED_FINGERPRINT_FILE);
+  const auto& m = determinism_meshes().back();
+  fingerprint<IP::Harmonic_energy>(m.first, m.second, out);
+  fingerprint<IP::Conformal_energy>(m.first, m.second, out);
+  fingerprint<IP::Symmetric_Dirichlet_energy>(m.first, m.second, out);
+  fingerprint<IP::ARAP_energy>(m.first, m.second, out);
   BOOST_TEST(out.good());
 }
 #endif

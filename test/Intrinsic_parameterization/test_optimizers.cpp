@@ -14,6 +14,7 @@
 #include <CGAL/Intrinsic_parameterization/energies/Conformal_energy.h>
 #include <CGAL/Intrinsic_parameterization/energies/Harmonic_energy.h>
 #include <CGAL/Intrinsic_parameterization/energies/Symmetric_Dirichlet_energy.h>
+#include <CGAL/Intrinsic_parameterization/internal/parallel.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/optimize_positions.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -30,6 +31,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -901,7 +903,9 @@ BOOST_AUTO_TEST_CASE(out_of_range_options_are_refused) {
       {"armijo_constant", [](IP::Optimizer_options& o) { o.armijo_constant = 1; }},
       {"armijo_constant", [&](IP::Optimizer_options& o) { o.armijo_constant = nan; }},
       {"newton_regularization", [](IP::Optimizer_options& o) { o.newton_regularization = -1; }},
-      {"arap_anderson_depth", [](IP::Optimizer_options& o) { o.arap_anderson_depth = -1; }}};
+      {"arap_anderson_depth", [](IP::Optimizer_options& o) { o.arap_anderson_depth = -1; }},
+      {"threads", [](IP::Optimizer_options& o) { o.threads = -1; }},
+      {"blas_threads", [](IP::Optimizer_options& o) { o.blas_threads = -2; }}};
   for (const auto& [field, change] : bad) {
     IP::Optimizer_options o;
     change(o);
@@ -935,11 +939,61 @@ BOOST_AUTO_TEST_CASE(out_of_range_options_are_refused) {
   edge.newton_regularization = 0;
   edge.arap_anderson_depth = 0;
   edge.tutte_min_boundary_spacing = 0;
+  edge.threads = 0;
+  edge.blas_threads = 0;
   BOOST_TEST(IP::optimizer_options_error(edge).empty());
   IP::UV_map uv;
   BOOST_TEST(IP::minimize_symmetric_dirichlet(tr, uv, edge.set_max_iterations(5)).ok());
   uv.clear();
   BOOST_TEST(IP::arap_local_global(tr, uv, edge).ok());
+}
+
+// The thread control (internal/parallel.h): inside a scope the parallel
+// loops see the limit and OpenBLAS (when it is the loaded BLAS) the asked
+// count; both are back afterwards; an optimizer call restores OpenBLAS's
+// count too. The deterministic reductions give the same bits with 1 and 2
+// threads (the end-to-end check is test_alternation's determinism test).
+BOOST_AUTO_TEST_CASE(thread_scope_sets_and_restores_the_counts) {
+  namespace I = IP::internal;
+  const int loops_before = I::max_threads(), blas_before = I::blas_threads();
+  BOOST_TEST_MESSAGE("parallel loops " << (I::have_parallel_loops() ? "TBB" : "none") << ", "
+                                       << loops_before << " threads; OpenBLAS threads "
+                                       << blas_before << " (0: not OpenBLAS)");
+  BOOST_TEST(loops_before >= 1);
+  {
+    const I::Thread_scope scope(1, 0);
+    BOOST_TEST(I::max_threads() == 1);
+    if (blas_before > 0) BOOST_TEST(I::blas_threads() == 1); // (0: as many as threads)
+    {
+      const I::Thread_scope inner(2, 2); // TBB: the smallest limit holds
+      BOOST_TEST(I::max_threads() == 1);
+      if (blas_before > 0) BOOST_TEST(I::blas_threads() == 2);
+    }
+    if (blas_before > 0) BOOST_TEST(I::blas_threads() == 1);
+  }
+  BOOST_TEST(I::max_threads() == loops_before);
+  BOOST_TEST(I::blas_threads() == blas_before);
+  const Tr tr(load(repo_path("instyx_hemisphere_small")));
+  IP::UV_map uv;
+  BOOST_TEST(IP::minimize_symmetric_dirichlet(tr, uv, IP::Optimizer_options().set_threads(1)).ok());
+  BOOST_TEST(I::blas_threads() == blas_before);
+  // a reduction over many blocks: the same bits for 1 and 2 threads, and
+  // those of the fixed block order written out sequentially
+  const std::size_t n = 10 * I::reduction_block + 17;
+  auto term = [](std::size_t i) { return 1.0 / (1.0 + static_cast<double>(i) * 0.37); };
+  auto plus = [](double a, double b) { return a + b; };
+  double expected = 0;
+  for (std::size_t b = 0; b * I::reduction_block < n; ++b) {
+    double block = 0;
+    for (std::size_t i = b * I::reduction_block; i < std::min(n, (b + 1) * I::reduction_block); ++i)
+      block += term(i);
+    expected += block;
+  }
+  for (int threads : {1, 2}) {
+    const I::Thread_scope scope(threads, 1);
+    const double s = I::deterministic_reduce(n, 0.0, term, plus);
+    BOOST_TEST(std::memcmp(&s, &expected, sizeof s) == 0, threads << " threads: " << s);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(zero_area_triangles_are_handled) {
