@@ -25,6 +25,7 @@
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/SparseLU>
 
 #include <algorithm>
@@ -220,6 +221,79 @@ BOOST_AUTO_TEST_CASE(flat_grid_reaches_identity) {
   for (std::size_t v = 0; v < uv.size(); ++v)
     if (tr.is_border(tr.vertex(v)))
       BOOST_TEST(std::abs((uv[v] - Vector2d(0.5, 0.5)).norm() - 0.5) < 1e-15);
+}
+
+// ---------------------------------------------------------------------------
+// (1b) the default conformal map reaches the minimum of E_C / A: the smallest
+// positive eigenvalue of the pencil H u = lambda M u (H, M the Hessians of
+// E_C and of the UV area), computed densely here from the per-face Hessians
+// of the energy traits (not from the optimizer's split assembly), with one
+// vertex pinned for translation. Its result is no higher than the pinned
+// minimizer for any pair of pins, and does not depend on the linear solver.
+
+BOOST_AUTO_TEST_CASE(conformal_reaches_the_smallest_eigenvalue) {
+  for (const char* name : {"cgal_nefertiti", "cgal_patch-20", "instyx_cathead", "optcuts_cat"}) {
+    BOOST_TEST_CONTEXT(name) {
+      const Tr tr(load(repo_path(name)));
+      const std::vector<IP::internal::Face_data> faces = IP::internal::face_data(tr);
+      const int n = static_cast<int>(tr.number_of_vertices());
+      Eigen::MatrixXd H = Eigen::MatrixXd::Zero(2 * n, 2 * n), M = H;
+      const Vector2d z = Vector2d::Zero();
+      for (const IP::internal::Face_data& f : faces) {
+        if (f.rest.is_degenerate()) continue;
+        const Eigen::Matrix<double, 6, 6> Hf =
+            IP::triangle_energy_hessian(IP::Conformal_energy(), f.rest, z, z, z, false);
+        for (int a = 0; a < 6; ++a)
+          for (int b = 0; b < 6; ++b)
+            H(2 * f.v[a / 2] + a % 2, 2 * f.v[b / 2] + b % 2) += Hf(a, b);
+        // signed area 1/2 sum_k (x_k y_{k+1} - x_{k+1} y_k) = 1/2 uᵀ M u
+        for (int k = 0; k < 3; ++k) {
+          const int i = f.v[k], j = f.v[(k + 1) % 3];
+          M(2 * i, 2 * j + 1) += 0.5;
+          M(2 * j + 1, 2 * i) += 0.5;
+          M(2 * j, 2 * i + 1) -= 0.5;
+          M(2 * i + 1, 2 * j) -= 0.5;
+        }
+      }
+      // pin vertex 0 (translation): H is then positive definite on a curved mesh
+      const Eigen::MatrixXd Hp = H.bottomRightCorner(2 * n - 2, 2 * n - 2);
+      const Eigen::MatrixXd Mp = M.bottomRightCorner(2 * n - 2, 2 * n - 2);
+      Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Mp, Hp);
+      BOOST_REQUIRE(es.info() == Eigen::Success);
+      const double lambda_min = 1.0 / es.eigenvalues().maxCoeff();
+      IP::UV_map uv;
+      const IP::Optimizer_result r = IP::conformal_map(tr, uv);
+      BOOST_REQUIRE(r.ok());
+      BOOST_TEST(r.reported_energy >= lambda_min * (1 - 1e-9));
+      BOOST_TEST(r.reported_energy <= lambda_min * (1 + 1e-6),
+                 name << ": " << r.reported_energy << " vs the minimum " << lambda_min);
+      BOOST_TEST(r.iterations <= 15);
+      // no pinned minimizer is better (boundary pairs and an interior one)
+      std::vector<std::size_t> loop; // the boundary vertices, in any order
+      for (auto h : tr.mesh().halfedges())
+        if (tr.mesh().is_border(h)) loop.push_back(tr.mesh().target(h).idx());
+      const std::size_t nb = loop.size(), other = loop[0] == 0 ? 1 : 0;
+      typedef std::pair<std::size_t, std::size_t> Pins;
+      for (const Pins& pins : {Pins(loop[0], loop[nb / 2]), Pins(loop[nb / 3], loop[(2 * nb) / 3]),
+                               Pins(loop[1], loop[2]), Pins(loop[0], other)}) {
+        IP::UV_map pinned;
+        const IP::Optimizer_result p =
+            IP::conformal_map(tr, pinned,
+                              IP::Optimizer_options().set_conformal_pins(
+                                  static_cast<long>(pins.first), static_cast<long>(pins.second)));
+        BOOST_REQUIRE(p.ok());
+        BOOST_TEST(p.iterations == 1);
+        BOOST_TEST(r.reported_energy <= p.reported_energy * (1 + 1e-12));
+      }
+      // the same minimum with Eigen's LDLT as with CHOLMOD
+      IP::UV_map by_ldlt;
+      IP::Optimizer_options o;
+      o.linear_solver = IP::Linear_solver::Eigen_simplicial_LDLT;
+      const IP::Optimizer_result e = IP::conformal_map(tr, by_ldlt, o);
+      BOOST_REQUIRE(e.ok());
+      BOOST_TEST(std::abs(e.reported_energy - r.reported_energy) <= 1e-8 * r.reported_energy);
+    }
+  }
 }
 
 // ---------------------------------------------------------------------------

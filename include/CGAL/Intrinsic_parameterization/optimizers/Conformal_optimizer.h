@@ -13,12 +13,14 @@
 // eigenvector of the smallest positive eigenvalue of the pencil
 // L_C u = lambda A u (L_C, A the Hessians of E_C and of the UV area; A is
 // indefinite). The ratio is invariant under similarities, so two vertices of
-// the minimizer can be fixed: it is computed by a fixed-point (inverse)
-// iteration on the one factorization of the pinned LSCM matrix, started at
-// the pinned minimizer, keeping the iterate with the lowest ratio (see
-// `internal::pinned_conformal_solve`). Explicit pins (`conformal_pins`) give
-// exactly the pinned minimizer of E_C. The result is scaled to the surface
-// area.
+// the minimizer can be fixed: it is computed by Rayleigh-Ritz on a Krylov
+// space of the one factorization of the pinned LSCM matrix, started at the
+// pinned minimizer, keeping the iterate with the lowest ratio (see
+// `internal::pinned_conformal_solve`). That matrix is assembled as
+// E_C = E_D - A suggests (`internal::Conformal_system`): two copies of the
+// cotan Laplacian coupled only on the boundary, where A lives. Explicit pins
+// (`conformal_pins`) give exactly the pinned minimizer of E_C. The result is
+// scaled to the surface area.
 
 #ifndef CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_CONFORMAL_OPTIMIZER_H
 #define CGAL_INTRINSIC_PARAMETERIZATION_OPTIMIZERS_CONFORMAL_OPTIMIZER_H
@@ -27,9 +29,12 @@
 #include <CGAL/Intrinsic_parameterization/energies/Conformal_energy.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Optimizer_options.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/optimizer_common.h>
+#include <CGAL/Intrinsic_parameterization/optimizers/sparse_assembly.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/uv_map.h>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Sparse>
 
 #include <array>
 #include <cmath>
@@ -106,21 +111,6 @@ far_boundary_pair(const Intrinsic_triangulation<GT>& tr, const std::vector<std::
   return {{{b, a}}, db[a]};
 }
 
-/// Hessian of the signed UV area 1/2 sum_i x_i (y_{i+1} - y_{i-1}) of a
-/// triangle, in the order (x_0, y_0, x_1, ...). Constant: the area is
-/// quadratic in the UVs.
-inline Eigen::Matrix<double, 6, 6> uv_area_hessian() {
-  Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3, k = (i + 2) % 3;
-    H(2 * i, 2 * j + 1) += 0.5;
-    H(2 * j + 1, 2 * i) += 0.5;
-    H(2 * i, 2 * k + 1) -= 0.5;
-    H(2 * k + 1, 2 * i) -= 0.5;
-  }
-  return H;
-}
-
 /// E_C / A of `uv` (+infinity when the UV area is not positive).
 inline double conformal_ratio(const Conformal_energy& energy, const std::vector<Face_data>& faces,
                               const UV_map& uv) {
@@ -128,84 +118,140 @@ inline double conformal_ratio(const Conformal_energy& energy, const std::vector<
   return e.uv_area > 0 ? e.raw / e.uv_area : std::numeric_limits<double>::infinity();
 }
 
-/// The step t minimizing the ratio E_C / A on the line u(t) = `a` + t (`b` -
-/// `a`) (1 when no other point of the line is better). E_C and A are
-/// quadratic: with the bilinear forms e_0 = E(a), e_1 = E(a, d), e_2 = E(d)
-/// and a_0, a_1, a_2 likewise for A (d = b - a), the stationary points of
-/// (e_0 + 2t e_1 + t² e_2) / (a_0 + 2t a_1 + t² a_2) solve
-/// (e_2 a_1 - e_1 a_2) t² + (e_2 a_0 - e_0 a_2) t + (e_1 a_0 - e_0 a_1) = 0.
-/// Per face E = area (1/2 |J|² - det J) and A = area det J, J the Jacobian.
-inline double best_ratio_step(const std::vector<Face_data>& faces, const UV_map& a,
-                              const UV_map& b) {
-  double e0 = 0, e1 = 0, e2 = 0, a0 = 0, a1 = 0, a2 = 0;
-  for (const Face_data& f : faces) {
-    if (f.rest.is_degenerate()) continue;
-    Eigen::Matrix2d Ua, Ud;
-    Ua.col(0) = a[f.v[1]] - a[f.v[0]];
-    Ua.col(1) = a[f.v[2]] - a[f.v[0]];
-    Ud.col(0) = (b[f.v[1]] - a[f.v[1]]) - (b[f.v[0]] - a[f.v[0]]);
-    Ud.col(1) = (b[f.v[2]] - a[f.v[2]]) - (b[f.v[0]] - a[f.v[0]]);
-    const Eigen::Matrix2d Ja = Ua * f.rest.X_inv, Jd = Ud * f.rest.X_inv;
-    const double w = f.rest.area;
-    const double daa = Ja(0, 0) * Ja(1, 1) - Ja(0, 1) * Ja(1, 0);
-    const double ddd = Jd(0, 0) * Jd(1, 1) - Jd(0, 1) * Jd(1, 0);
-    const double dad = 0.5 * (Ja(0, 0) * Jd(1, 1) + Jd(0, 0) * Ja(1, 1) - Ja(0, 1) * Jd(1, 0) -
-                              Jd(0, 1) * Ja(1, 0));
-    e0 += w * (0.5 * Ja.squaredNorm() - daa);
-    e1 += w * (0.5 * Ja.cwiseProduct(Jd).sum() - dad);
-    e2 += w * (0.5 * Jd.squaredNorm() - ddd);
-    a0 += w * daa;
-    a1 += w * dad;
-    a2 += w * ddd;
+/// The Hessian of E_C = E_D - A split as that identity suggests (the paper's
+/// Eq. 4), in the dofs 2v + c: `dirichlet`, the scalar cotan Laplacian L
+/// (n x n, the weak spring of `degenerate_triangle_stiffness` on zero-area
+/// triangles), shared by x and y, E_D = 1/2 (xᵀLx + yᵀLy); and `area_edges`,
+/// the directed edges (i, j) that carry the UV area A = 1/2 sum (x_i y_j -
+/// x_j y_i). The per-face area terms of an edge between two nondegenerate
+/// triangles cancel (exactly, as +-1 counts), so only the boundary of the
+/// nondegenerate region is left: the coupled matrix diag(L, L) - M_A has the
+/// pattern of two scalar Laplacians plus a boundary-sized coupling, a factor
+/// with about twice (not eight times) the work of L's, where the assembly of
+/// the per-face 6x6 Hessians couples every x to every y structurally.
+struct Conformal_system {
+  Sparse_matrix dirichlet;
+  std::vector<std::array<int, 2>> area_edges; // (with multiplicity)
+
+  Conformal_system(const std::vector<Face_data>& faces, std::size_t n) {
+    std::vector<int> all(n);
+    for (std::size_t v = 0; v < n; ++v)
+      all[v] = static_cast<int>(v);
+    Face_matrix_assembler<1> L;
+    L.initialize(faces, all, static_cast<int>(n));
+    // the directed edges as an antisymmetric matrix of counts: entry (i, j)
+    // is the number of nondegenerate faces with edge i -> j minus those
+    // with j -> i
+    Eigen::Matrix3d turn;
+    turn << 0, 1, -1, -1, 0, 1, 1, -1, 0;
+    for (std::size_t fi = 0; fi < faces.size(); ++fi)
+      if (!faces[fi].rest.is_degenerate()) L.add(fi, turn);
+    const Sparse_matrix& C = L.matrix();
+    for (int j = 0; j < C.outerSize(); ++j)
+      for (Sparse_matrix::InnerIterator it(C, j); it; ++it)
+        for (int k = 0; k < static_cast<int>(it.value()); ++k) // positive counts: i -> j
+          area_edges.push_back({{static_cast<int>(it.row()), j}});
+    L.set_zero();
+    for (std::size_t fi = 0; fi < faces.size(); ++fi)
+      L.add(fi, cotan_stiffness(faces[fi].rest));
+    dirichlet = L.matrix();
   }
-  auto ratio_at = [&](double t) {
-    const double A = a0 + t * (2 * a1 + t * a2);
-    return A > 0 ? (e0 + t * (2 * e1 + t * e2)) / A : std::numeric_limits<double>::infinity();
-  };
-  const double q2 = e2 * a1 - e1 * a2, q1 = e2 * a0 - e0 * a2, q0 = e1 * a0 - e0 * a1;
-  double roots[2] = {1.0, 1.0};
-  if (q2 != 0) {
-    const double disc = q1 * q1 - 4 * q2 * q0;
-    if (disc >= 0) {
-      const double s = -0.5 * (q1 + std::copysign(std::sqrt(disc), q1));
-      roots[0] = s / q2;
-      if (s != 0) roots[1] = q0 / s;
+
+  /// M_A u (A = 1/2 uᵀ M_A u), `u` and the result in the dofs 2v + c.
+  Eigen::VectorXd area_times(const Eigen::VectorXd& u) const {
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(u.size());
+    for (const std::array<int, 2>& e : area_edges) {
+      const int i = e[0], j = e[1];
+      y[2 * i] += 0.5 * u[2 * j + 1];
+      y[2 * j + 1] += 0.5 * u[2 * i];
+      y[2 * j] -= 0.5 * u[2 * i + 1];
+      y[2 * i + 1] -= 0.5 * u[2 * j];
     }
-  } else if (q1 != 0) {
-    roots[0] = -q0 / q1;
+    return y;
   }
-  double best_t = 1.0, best = ratio_at(1.0);
-  for (double t : roots)
-    if (std::isfinite(t) && std::abs(t) <= 1e3 && ratio_at(t) < best) {
-      best = ratio_at(t);
-      best_t = t;
+  /// (diag(L, L) - M_A) u.
+  Eigen::VectorXd hessian_times(const Eigen::VectorXd& u) const {
+    const Eigen::Index n = dirichlet.rows();
+    Eigen::Map<const Eigen::Matrix<double, 2, Eigen::Dynamic>> U(u.data(), 2, n);
+    Eigen::VectorXd y(u.size());
+    Eigen::Map<Eigen::Matrix<double, 2, Eigen::Dynamic>> Y(y.data(), 2, n);
+    Y = (dirichlet * U.transpose()).transpose(); // L symmetric
+    return y - area_times(u);
+  }
+
+  /// The rows and columns of diag(L, L) - M_A whose `free_index` (of the
+  /// dofs 2v + c) is not negative, numbered by it (in increasing dof order),
+  /// and `rhs` = -(that matrix's columns of the fixed dofs) times `u`'s
+  /// fixed values.
+  Sparse_matrix free_block(const std::vector<int>& free_index, int n_free, const Eigen::VectorXd& u,
+                           Eigen::VectorXd& rhs) const {
+    // the coupling entries (column dof, row dof, value) of -M_A, by column
+    std::vector<std::vector<std::pair<int, double>>> coupling(free_index.size());
+    for (const std::array<int, 2>& e : area_edges) {
+      const int i = e[0], j = e[1];
+      coupling[2 * j + 1].emplace_back(2 * i, -0.5);
+      coupling[2 * i].emplace_back(2 * j + 1, -0.5);
+      coupling[2 * i + 1].emplace_back(2 * j, 0.5);
+      coupling[2 * j].emplace_back(2 * i + 1, 0.5);
     }
-  return best_t;
-}
+    rhs = Eigen::VectorXd::Zero(n_free);
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(2 * static_cast<std::size_t>(dirichlet.nonZeros()) + 4 * area_edges.size());
+    for (int w = 0; w < dirichlet.outerSize(); ++w)
+      for (int c = 0; c < 2; ++c) {
+        const int col = 2 * w + c, fc = free_index[col];
+        auto put = [&](int row, double value) {
+          const int fr = free_index[row];
+          if (fr < 0) return;
+          if (fc >= 0)
+            entries.emplace_back(fr, fc, value);
+          else
+            rhs[fr] -= value * u[col];
+        };
+        for (Sparse_matrix::InnerIterator it(dirichlet, w); it; ++it)
+          put(2 * static_cast<int>(it.row()) + c, it.value());
+        for (const std::pair<int, double>& e : coupling[col])
+          put(e.first, e.second);
+      }
+    Sparse_matrix K(n_free, n_free);
+    K.setFromTriplets(entries.begin(), entries.end());
+    return K;
+  }
+};
 
 /// The conformal map with the vertices `pins` fixed at their `uv` values
-/// (the others are ignored): the minimizer of E_C, one SPD solve. With
-/// `max_refinements` > 0 the result is then moved to the free-boundary
-/// minimizer of E_C / A (see the file comment) by the iteration
-/// L_WW w_{k+1} = -L_WP u_P + rho_k (A u_k)_W, rho_k = E_C(u_k) / A(u_k), on
-/// the same factorization (W the free coordinates, P the pinned ones): a
-/// fixed point satisfies L_C u = rho A u away from the pins, and since the
-/// ratio is invariant under similarities, fixing two vertices of its
-/// minimizer loses nothing. Near the minimizer the error contracts by
-/// lambda_1 / nu_1 per step (lambda_1 the minimum ratio, nu_1 the smallest
-/// positive eigenvalue of the pencil with both pins at the origin). The
-/// iterate with the lowest ratio is kept; the iteration stops when the ratio
-/// decreases by less than `tolerance` (relative) or stops decreasing, or
-/// when `callbacks`' `iteration_callback` (if any), called after each
-/// refinement with the ratio, asks to stop (`r.stopped`).
-/// Returns the number of solves, 0 on failure (`r` says why).
+/// (the others are ignored): the minimizer u_0 of E_C, one SPD solve with
+/// K = (diag(L, L) - M_A) restricted to the free dofs (`Conformal_system`).
+/// With `max_refinements` > 0 the result is then moved towards the
+/// free-boundary minimizer of E_C / A (see the file comment) on the same
+/// factorization, by Rayleigh-Ritz on the Krylov space of u_0 and
+/// T = K^-1 (M_A ·)_free (zero on the pins). That minimizer, scaled to keep
+/// the pins, is u_0 + w with K w = lambda (M_A (u_0 + w))_free, so it is the
+/// series sum_k lambda^k T^k u_0. The fixed-point iteration used before
+/// (K w_{k+1} = -K_FP u_P + rho_k (M_A u_k)_F, rho_k the ratio of u_k) sums
+/// it term by term, contracting by lambda_1 / nu_1 per step (nu_1 the
+/// smallest positive eigenvalue with both pins at the origin), which tends
+/// to 1 under refinement: 13 solves at 20k faces, 29 at 1.28M. Its iterates
+/// lie in the same Krylov spaces, so the Rayleigh-Ritz minimum after k steps
+/// is never above its k-th iterate; measured, 8-9 solves from 20k to 1.28M
+/// faces (benchmark/README.md, bench_scale). Each step is one solve, two
+/// sparse products and two small dense eigenproblems (the minimum of
+/// uᵀKu / uᵀM_A u over the span: the largest eigenvalue of the projected
+/// pencil, on the directions where the projected K is not negligible), with
+/// the basis orthonormalized twice by classical Gram-Schmidt (the basis is
+/// at most `max_refinements` + 1 vectors; Eigen has no incremental
+/// orthonormalization). The iterate with the lowest ratio is kept; the
+/// iteration stops when the ratio decreases by less than `tolerance`
+/// (relative) or stops decreasing, or when `callbacks`' `iteration_callback`
+/// (if any), called after each refinement with the ratio, asks to stop
+/// (`r.stopped`). Returns the number of solves, 0 on failure (`r` says why).
 inline int pinned_conformal_solve(const std::vector<Face_data>& faces,
                                   const std::array<std::size_t, 2>& pins, Linear_solver kind,
                                   int max_refinements, double tolerance, UV_map& uv,
                                   Optimizer_result& r,
                                   const Optimizer_options* callbacks = nullptr) {
   const Conformal_energy energy;
-  const std::size_t n2 = 2 * uv.size();
+  const std::size_t n = uv.size(), n2 = 2 * n;
   std::vector<int> free_index(n2, -1);
   std::vector<std::size_t> free_dof;
   for (std::size_t d = 0; d < n2; ++d)
@@ -217,92 +263,109 @@ inline int pinned_conformal_solve(const std::vector<Face_data>& faces,
     uv[d / 2][d % 2] = 0.0;
   const int nf = static_cast<int>(free_dof.size());
   if (nf == 0) return 1;
-  Face_matrix_assembler<2> L;
-  L.initialize(faces, free_index, nf);
-  Eigen::MatrixXd rhs0 = Eigen::MatrixXd::Zero(nf, 1);
-  const Eigen::Vector2d zero = Eigen::Vector2d::Zero();
-  for (std::size_t fi = 0; fi < faces.size(); ++fi) {
-    const Face_data& f = faces[fi];
-    const Eigen::Matrix<double, 6, 6> K =
-        f.rest.is_degenerate() ? degenerate_triangle_stiffness_2()
-                               : triangle_energy_hessian(energy, f.rest, zero, zero, zero, false);
-    L.add(fi, K);
-    Eigen::Matrix<double, 6, 1> u;
-    for (int a = 0; a < 3; ++a)
-      u.segment<2>(2 * a) = uv[f.v[a]];
-    if (u.isZero()) continue;
-    const Eigen::Matrix<double, 6, 1> g = K * u; // the gradient of the pinned values
-    for (int k = 0; k < 6; ++k) {
-      const int row = L.dof(f, k);
-      if (row >= 0) rhs0(row, 0) -= g[k];
+  const Conformal_system system(faces, n);
+  Eigen::VectorXd u0(n2);
+  for (std::size_t v = 0; v < n; ++v)
+    u0.segment<2>(2 * v) = uv[v];
+  Eigen::VectorXd rhs0;
+  const Sparse_matrix K = system.free_block(free_index, nf, u0, rhs0);
+  for (int i = 0; i < nf; ++i)
+    if (!(K.coeff(i, i) > 0)) {
+      fail(r, Optimizer_status::UNCONSTRAINED_VERTEX, "vertex " + std::to_string(free_dof[i] / 2));
+      return 0;
     }
-  }
-  const int bad = first_unconstrained_row(L);
-  if (bad >= 0) {
-    fail(r, Optimizer_status::UNCONSTRAINED_VERTEX, "vertex " + std::to_string(free_dof[bad] / 2));
-    return 0;
-  }
   Sparse_spd_solver solver(kind);
-  if (!solver.compute(L.matrix())) {
+  if (!solver.compute(K)) {
     fail(r, Optimizer_status::SOLVER_FAILED,
          std::string(linear_solver_name(solver.kind())) +
              " factorization failed (matrix not positive definite)");
     return 0;
   }
-  const Eigen::Matrix<double, 6, 6> H = uv_area_hessian();
-  Eigen::MatrixXd rhs = rhs0, X;
-  UV_map best;
-  double best_ratio = std::numeric_limits<double>::infinity();
-  int solves = 0;
-  for (int k = 0;; ++k) {
-    if (!solver.solve(rhs, X) || !X.allFinite()) {
-      if (k > 0) break; // keep the best refinement
-      fail(r, Optimizer_status::SOLVER_FAILED, "non-finite solution");
-      return 0;
-    }
-    ++solves;
+  auto to_uv = [&](const Eigen::VectorXd& u) {
+    for (std::size_t v = 0; v < n; ++v)
+      uv[v] = u.segment<2>(2 * v);
+  };
+  // the solve of K with right-hand side b, into the free dofs of a full vector
+  Eigen::MatrixXd X;
+  auto solve_into = [&](const Eigen::VectorXd& b, Eigen::VectorXd& u) {
+    if (!solver.solve(b, X) || !X.allFinite()) return false;
     for (int i = 0; i < nf; ++i)
-      uv[free_dof[i] / 2][free_dof[i] % 2] = X(i, 0);
-    if (max_refinements <= 0) return solves;
-    double ratio = std::numeric_limits<double>::infinity();
-    if (k > 0) {
-      // extrapolate along the step: the best point of the line through the
-      // last iterate and its image (t = 1 is the plain fixed-point step)
-      const double t = best_ratio_step(faces, best, uv);
-      if (t != 1.0) {
-        UV_map plain = uv;
-        for (std::size_t d : free_dof)
-          uv[d / 2][d % 2] = best[d / 2][d % 2] + t * (plain[d / 2][d % 2] - best[d / 2][d % 2]);
-        ratio = conformal_ratio(energy, faces, uv);
-        if (!(ratio < best_ratio)) { // rounding: fall back to the plain step
-          uv.swap(plain);
-          ratio = std::numeric_limits<double>::infinity();
-        }
-      }
+      u[static_cast<Eigen::Index>(free_dof[i])] = X(i, 0);
+    return true;
+  };
+  if (!solve_into(rhs0, u0)) {
+    fail(r, Optimizer_status::SOLVER_FAILED, "non-finite solution");
+    return 0;
+  }
+  to_uv(u0);
+  int solves = 1;
+  if (max_refinements <= 0) return solves;
+  double best_ratio = conformal_ratio(energy, faces, uv);
+  if (!(best_ratio > 0) || !std::isfinite(best_ratio)) return solves; // exact, or no area
+  UV_map best = uv;
+  // the basis Q, orthonormal, with the projected matrices QᵀHQ and QᵀM_AQ
+  // (H the full Hessian diag(L, L) - M_A)
+  const int max_basis = max_refinements + 1;
+  std::vector<Eigen::VectorXd> Q;
+  Eigen::MatrixXd Hq = Eigen::MatrixXd::Zero(max_basis, max_basis), Mq = Hq;
+  auto append = [&](Eigen::VectorXd q) {
+    for (int pass = 0; pass < 2; ++pass)
+      for (const Eigen::VectorXd& p : Q)
+        q -= p.dot(q) * p;
+    const double norm = q.norm();
+    if (!(norm > 0) || !std::isfinite(norm)) return false;
+    q /= norm;
+    const Eigen::VectorXd hq = system.hessian_times(q), mq = system.area_times(q);
+    const int k = static_cast<int>(Q.size());
+    for (int i = 0; i < k; ++i) {
+      Hq(i, k) = Hq(k, i) = Q[i].dot(hq);
+      Mq(i, k) = Mq(k, i) = Q[i].dot(mq);
     }
-    if (!(ratio < std::numeric_limits<double>::infinity()))
-      ratio = conformal_ratio(energy, faces, uv);
+    Hq(k, k) = q.dot(hq);
+    Mq(k, k) = q.dot(mq);
+    Q.push_back(std::move(q));
+    return true;
+  };
+  append(u0);
+  Eigen::VectorXd next = Eigen::VectorXd::Zero(n2), b(nf);
+  while (static_cast<int>(Q.size()) < max_basis) {
+    const Eigen::VectorXd m = system.area_times(Q.back());
+    for (int i = 0; i < nf; ++i)
+      b[i] = m[static_cast<Eigen::Index>(free_dof[i])];
+    if (!solve_into(b, next)) break;
+    ++solves;
+    if (!append(next)) break;
+    // Rayleigh-Ritz: the largest sigma of Mq c = sigma Hq c (Hq positive
+    // definite on the span: E_C > 0 but on translations, which the pins
+    // exclude), on the directions where Hq is not negligible
+    const int k = static_cast<int>(Q.size());
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eh(Hq.topLeftCorner(k, k));
+    if (eh.info() != Eigen::Success) break;
+    const double top = eh.eigenvalues().maxCoeff();
+    std::vector<int> kept;
+    for (int i = 0; i < k; ++i)
+      if (eh.eigenvalues()[i] > 1e-13 * top) kept.push_back(i);
+    Eigen::MatrixXd W(k, kept.size());
+    for (std::size_t i = 0; i < kept.size(); ++i)
+      W.col(i) = eh.eigenvectors().col(kept[i]) / std::sqrt(eh.eigenvalues()[kept[i]]);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> em(W.transpose() * Mq.topLeftCorner(k, k) * W);
+    if (em.info() != Eigen::Success) break;
+    Eigen::Index top_index;
+    if (!(em.eigenvalues().maxCoeff(&top_index) > 0)) break;
+    const Eigen::VectorXd c = W * em.eigenvectors().col(top_index);
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(n2);
+    for (int i = 0; i < k; ++i)
+      u += c[i] * Q[i];
+    to_uv(u);
+    const double ratio = conformal_ratio(energy, faces, uv);
     if (!(ratio < best_ratio)) break;
     const bool small_step = best_ratio - ratio <= tolerance * ratio;
     best_ratio = ratio;
     best = uv;
-    if (small_step || k >= max_refinements) break;
+    if (small_step) break;
     if (callbacks && !continue_after_iteration(*callbacks, solves, ratio, r)) break;
-    rhs = rhs0;
-    for (std::size_t fi = 0; fi < faces.size(); ++fi) {
-      const Face_data& f = faces[fi];
-      if (f.rest.is_degenerate()) continue;
-      Eigen::Matrix<double, 6, 1> u;
-      for (int a = 0; a < 3; ++a)
-        u.segment<2>(2 * a) = uv[f.v[a]];
-      const Eigen::Matrix<double, 6, 1> au = ratio * (H * u);
-      for (int c = 0; c < 6; ++c) {
-        const int row = L.dof(f, c);
-        if (row >= 0) rhs(row, 0) += au[c];
-      }
-    }
   }
-  if (!best.empty()) uv.swap(best);
+  uv.swap(best);
   return solves;
 }
 
