@@ -296,6 +296,41 @@ BOOST_AUTO_TEST_CASE(conformal_reaches_the_smallest_eigenvalue) {
   }
 }
 
+// The split assembly of the conformal system: 1/2 uᵀ M_A u is the UV area
+// and 1/2 uᵀ (diag(L, L) - M_A) u the conformal energy for any UVs, with
+// M_A carried by the boundary edges only.
+BOOST_AUTO_TEST_CASE(conformal_system_is_the_energy_and_the_area) {
+  for (const std::string& name : kRepoMeshes) {
+    BOOST_TEST_CONTEXT(name) {
+      const Mesh m = load(repo_path(name));
+      const Tr tr(m);
+      const std::vector<IP::internal::Face_data> faces = IP::internal::face_data(tr);
+      const IP::internal::Conformal_system system(faces, tr.number_of_vertices());
+      std::size_t boundary_edges = 0;
+      for (auto h : tr.mesh().halfedges())
+        boundary_edges += tr.mesh().is_border(h);
+      if (!has_zero_area_face(m)) BOOST_TEST(system.area_edges.size() == boundary_edges);
+      std::mt19937 rng(7);
+      std::uniform_real_distribution<double> U(-1.0, 1.0);
+      IP::UV_map uv(tr.number_of_vertices());
+      Eigen::VectorXd u(2 * uv.size());
+      for (std::size_t v = 0; v < uv.size(); ++v) {
+        uv[v] = Vector2d(U(rng), U(rng));
+        u.segment<2>(2 * v) = uv[v];
+      }
+      const IP::Energy_value e = IP::internal::evaluate_energy(IP::Conformal_energy(), faces, uv);
+      const double A = 0.5 * u.dot(system.area_times(u));
+      const double E = 0.5 * u.dot(system.hessian_times(u));
+      double scale = 0; // of the area terms, for the rounding
+      for (const IP::internal::Face_data& f : faces)
+        scale += std::abs(IP::triangle_uv_area(f.rest, uv[f.v[0]], uv[f.v[1]], uv[f.v[2]]));
+      BOOST_TEST(std::abs(A - e.uv_area) <= 1e-12 * scale);
+      // (zero-area triangles add their weak spring to the matrix only)
+      BOOST_TEST(std::abs(E - e.raw) <= 1e-12 * scale + 1e-8 * e.raw);
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------
 // (2) optimality at the result for every energy
 
