@@ -81,6 +81,8 @@ def parameterize(
     progress: Optional[Callable[[Dict[str, Any]], None]] = None,
     injective: Optional[bool] = None,
     time_limit: float = 0.0,
+    threads: int = 0,
+    blas_threads: int = 1,
 ) -> Result: ...
 def write_parameterization(result: Result, directory: str, uv_scale: str = ...) -> Dict[str, Any]: ...
 
@@ -123,5 +125,7 @@ def parameterize_atlas(
     tolerance: Optional[float] = None,
     allow_degenerate: bool = False,
     time_limit: float = 0.0,
+    threads: int = 0,
+    blas_threads: int = 1,
 ) -> Atlas: ...
 def write_atlas(atlas: Atlas, directory: str) -> Dict[str, Any]: ...

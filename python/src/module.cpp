@@ -689,6 +689,14 @@ py::dict write_parameterization(const Py_result& r, const std::string& dir,
   return d;
 }
 
+// threads= and blas_threads= (Optimizer_options::threads, blas_threads).
+void set_threads(IP::Parameterization_options& o, int threads, int blas_threads) {
+  if (threads < 0) throw py::value_error("threads must be >= 0 (0: all cores)");
+  if (blas_threads < 0) throw py::value_error("blas_threads must be >= 0 (0: as threads)");
+  o.optimizer.threads = threads;
+  o.optimizer.blas_threads = blas_threads;
+}
+
 Py_result parameterize(const py::handle& V, const py::handle& F, const std::string& energy,
                        bool flips, const py::object& init, const std::string& order,
                        const py::object& seed, const py::object& flip_every,
@@ -696,7 +704,8 @@ Py_result parameterize(const py::handle& V, const py::handle& F, const std::stri
                        const py::object& max_outer, const py::object& min_flip_gain,
                        bool compare_baseline, const py::object& max_iterations,
                        const py::object& tolerance, bool allow_degenerate, bool common_subdivision,
-                       const py::object& progress, const py::object& injective, double time_limit) {
+                       const py::object& progress, const py::object& injective, double time_limit,
+                       int threads, int blas_threads) {
   auto run = std::make_shared<Run>();
   run->energy = parse_energy(energy);
   run->options = make_options(flips, init, order, seed, flip_every, first_flip_decrease,
@@ -706,6 +715,7 @@ Py_result parameterize(const py::handle& V, const py::handle& F, const std::stri
   if (!(time_limit >= 0) || !std::isfinite(time_limit))
     throw py::value_error("time_limit must be finite and >= 0 (0: none)");
   run->options.set_time_limit(time_limit);
+  set_threads(run->options, threads, blas_threads);
   run->allow_degenerate = allow_degenerate;
   run->points = points_from(V);
   run->faces = faces_from(F);
@@ -743,7 +753,8 @@ void atlas_of(const Mesh& mesh, const IP::Atlas_options& options, const std::vec
 Py_atlas parameterize_atlas(const py::handle& V, const py::handle& F, const std::string& energy,
                             const py::object& seams, bool flips, double gutter_px, int texture_size,
                             bool fit_unit_square, const py::object& max_iterations,
-                            const py::object& tolerance, bool allow_degenerate, double time_limit) {
+                            const py::object& tolerance, bool allow_degenerate, double time_limit,
+                            int threads, int blas_threads) {
   const Energy_kind kind = parse_energy(energy);
   const std::vector<Soup_point> points = points_from(V);
   const Face_array faces = faces_from(F);
@@ -761,6 +772,7 @@ Py_atlas parameterize_atlas(const py::handle& V, const py::handle& F, const std:
   if (!(time_limit >= 0) || !std::isfinite(time_limit))
     throw py::value_error("time_limit must be finite and >= 0 (0: none)");
   options.parameterization.set_time_limit(time_limit);
+  set_threads(options.parameterization, threads, blas_threads);
   std::vector<std::vector<std::size_t>> polygons(faces.size());
   for (std::size_t f = 0; f < faces.size(); ++f)
     polygons[f].assign(faces[f].begin(), faces[f].end());
@@ -1029,9 +1041,9 @@ Arrays are built on each access.)doc")
       py::arg("max_iterations") = py::none(), py::arg("tolerance") = py::none(),
       py::arg("allow_degenerate") = false, py::arg("common_subdivision") = true,
       py::arg("progress") = py::none(), py::arg("injective") = py::none(),
-      py::arg("time_limit") = 0.0,
+      py::arg("time_limit") = 0.0, py::arg("threads") = 0, py::arg("blas_threads") = 1,
       (std::string(
-           R"doc(parameterize(V, F, energy="symmetric_dirichlet", flips=True, init=None, order="queue", seed=None, flip_every=None, first_flip_decrease=None, warm_flip_every=None, max_outer=None, min_flip_gain=None, compare_baseline=False, max_iterations=None, tolerance=None, allow_degenerate=False, common_subdivision=True, progress=None, injective=None, time_limit=0.0) -> Result
+           R"doc(parameterize(V, F, energy="symmetric_dirichlet", flips=True, init=None, order="queue", seed=None, flip_every=None, first_flip_decrease=None, warm_flip_every=None, max_outer=None, min_flip_gain=None, compare_baseline=False, max_iterations=None, tolerance=None, allow_degenerate=False, common_subdivision=True, progress=None, injective=None, time_limit=0.0, threads=0, blas_threads=1) -> Result
 
 Parameterizes the disk-topology triangle mesh (V, F) for `energy`
 ("harmonic", "conformal", "symmetric_dirichlet", "arap"), alternating UV
@@ -1067,7 +1079,11 @@ charts, position_iterations (optimizer iterations so far), position_steps
 (flip passes so far), message (the same in words). Ctrl-C raises
 KeyboardInterrupt, and an exception raised by progress propagates, after
 stopping the run. time_limit > 0 (seconds): the run stops cleanly once it is
-reached and returns the best result so far, status "stopped". )doc") +
+reached and returns the best result so far, status "stopped". threads: the
+threads of the parallel parts (0: all cores, 1: sequential; the results are
+bit-identical for every value); blas_threads: OpenBLAS's in CHOLMOD
+supernodal (1: bit-identical results; 0: as threads), as the CLI's
+--threads and --blas-threads. )doc") +
        stop_granularity)
           .c_str());
 
@@ -1117,8 +1133,8 @@ stats: the same dictionary as the atlas's stats.json.)doc")
       py::arg("flips") = true, py::arg("gutter_px") = 2.0, py::arg("texture_size") = 1024,
       py::arg("fit_unit_square") = true, py::arg("max_iterations") = py::none(),
       py::arg("tolerance") = py::none(), py::arg("allow_degenerate") = false,
-      py::arg("time_limit") = 0.0,
-      R"doc(parameterize_atlas(V, F, energy="symmetric_dirichlet", seams=None, flips=True, gutter_px=2.0, texture_size=1024, fit_unit_square=True, max_iterations=None, tolerance=None, allow_degenerate=False, time_limit=0.0) -> Atlas
+      py::arg("time_limit") = 0.0, py::arg("threads") = 0, py::arg("blas_threads") = 1,
+      R"doc(parameterize_atlas(V, F, energy="symmetric_dirichlet", seams=None, flips=True, gutter_px=2.0, texture_size=1024, fit_unit_square=True, max_iterations=None, tolerance=None, allow_degenerate=False, time_limit=0.0, threads=0, blas_threads=1) -> Atlas
 
 Parameterizes any orientable 2-manifold triangle mesh (V, F) (closed, with
 holes or handles, several components) as a texture atlas: each component is
@@ -1132,8 +1148,9 @@ a disk (the message names the chart and its topology); a chart whose
 optimization fails is reported in `charts` and the others are packed
 (Atlas.ok False). time_limit > 0 (seconds, for the whole atlas) stops the
 charts cleanly once reached: every chart still gets a valid map (those after
-the limit stop at their first check), status "stopped". The GIL is
-released; the run is not interruptible by Ctrl-C.)doc");
+the limit stop at their first check), status "stopped". threads and
+blas_threads: as for parameterize(). The GIL is released; the run is not
+interruptible by Ctrl-C.)doc");
 
   m.def("write_atlas", &write_atlas, py::arg("atlas"), py::arg("directory"),
         R"doc(write_atlas(atlas, directory) -> dict

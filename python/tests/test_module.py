@@ -382,6 +382,22 @@ def test_time_limit_returns_the_best_result_so_far():
     assert a.charts and all(c["status"] == "stopped" for c in a.charts)
 
 
+def test_threads_give_bit_identical_results():
+    # (20k faces: the parallel loops split into 1024-face blocks)
+    V, F = large_grid(100)
+    for energy in ("symmetric_dirichlet", "arap"):
+        a = ip.parameterize(V, F, energy=energy, threads=1)
+        b = ip.parameterize(V, F, energy=energy, threads=2)
+        assert a.energy == b.energy
+        assert np.array_equal(a.uv, b.uv)
+        assert np.array_equal(a.subdivision["UV"], b.subdivision["UV"])
+    for bad in ({"threads": -1}, {"blas_threads": -1}):
+        with pytest.raises(ValueError, match="threads"):
+            ip.parameterize(V, F, **bad)
+        with pytest.raises(ValueError, match="threads"):
+            ip.parameterize_atlas(V, F, **bad)
+
+
 def test_progress_reports_phase_energy_and_flips():
     # (the size of test_gil_is_released: long enough for the 0.1 s polling)
     V, F = large_grid()
