@@ -81,13 +81,13 @@ if(TARGET test_alternation)
                  COMMAND ${exe} --run_test=flip_decisions_fingerprint --log_level=test_suite
                          --report_level=short)
         set_tests_properties(flip_decisions_sequential PROPERTIES LABELS "unit"
-                             FIXTURES_SETUP flip_decisions)
+                             FIXTURES_SETUP sequential_fingerprints)
       endif()
       add_test(NAME refined_fingerprint_${flavour}
                COMMAND ${exe} --run_test=refined_mesh_fingerprint --log_level=test_suite
                        --report_level=short)
       set_tests_properties(refined_fingerprint_${flavour} PROPERTIES LABELS "unit"
-                           FIXTURES_SETUP flip_decisions)
+                           FIXTURES_SETUP sequential_fingerprints)
     endforeach()
     add_test(NAME sequential_build_same_flip_decisions
              COMMAND ${CMAKE_COMMAND} -E compare_files ${_ip_fp}_filtered.txt
@@ -97,7 +97,10 @@ if(TARGET test_alternation)
                      ${_ip_fp}_refined_sequential.txt)
     set_tests_properties(sequential_build_same_flip_decisions
                          sequential_build_same_refined_fingerprint PROPERTIES LABELS "unit"
-                         FIXTURES_REQUIRED flip_decisions)
+                         FIXTURES_REQUIRED sequential_fingerprints)
+    # (the filtered build's file too, without the exact build's fixture)
+    set_tests_properties(flip_decisions_filtered PROPERTIES
+                         FIXTURES_SETUP "flip_decisions;sequential_fingerprints")
   endif()
 endif()
 
