@@ -206,6 +206,8 @@ void parallel_for_ranges(std::size_t n, const Body& body, std::size_t grain = pa
                       });
     return;
   }
+#else
+  (void)grain;
 #endif
   if (n > 0) body(std::size_t(0), n);
 }
