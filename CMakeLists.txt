@@ -56,7 +56,9 @@ target_compile_options(ip_internal_flags INTERFACE -Wall -Wextra)
 target_link_libraries(ip_internal_flags INTERFACE Intrinsic_parameterization)
 if(IP_HAVE_CHOLMOD)
   target_include_directories(ip_internal_flags INTERFACE ${CHOLMOD_INCLUDE_DIR})
-  target_link_libraries(ip_internal_flags INTERFACE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+  # (${CMAKE_DL_LIBS}: dlsym() for linear_solver.h's optimized-BLAS check, libc itself on glibc >= 2.34)
+  target_link_libraries(ip_internal_flags INTERFACE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY}
+                        ${CMAKE_DL_LIBS})
   target_compile_definitions(ip_internal_flags INTERFACE CGAL_IP_HAVE_CHOLMOD)
 endif()
 

@@ -29,6 +29,10 @@
 #include <Eigen/CholmodSupport>
 #endif
 
+#if defined(__unix__) || defined(__APPLE__)
+#include <dlfcn.h>
+#endif
+
 #include <cmath>
 #include <ostream>
 #include <string>
@@ -60,6 +64,8 @@ class Cholmod_reordering_decomposition : public Eigen::CholmodDecomposition<Spar
     const int* p = static_cast<const int*>(m_cholmodFactor->Perm);
     return std::vector<int>(p, p + m_cholmodFactor->n);
   }
+  /// The last analysis chose a supernodal factor.
+  bool is_supernodal() const { return m_cholmodFactor && m_cholmodFactor->is_super; }
   /// `analyzePattern(A)` with the ordering `perm` (a permutation of the
   /// rows of `A`) instead of a computed one.
   void analyze_with_permutation(const Sparse_matrix& A, std::vector<int>& perm) {
@@ -100,10 +106,51 @@ inline bool is_linear_solver_available(Linear_solver s) {
 #endif
 }
 
-/// The solver `Automatic` (or an unavailable choice) stands for.
+namespace internal {
+
+/// Whether the BLAS in this process is an optimized one (OpenBLAS, Intel
+/// MKL or BLIS), which CHOLMOD's supernodal factorization needs to pay off:
+/// the library that defines `dgemm_` (or one of its dependencies) defines
+/// one of their identifying functions. Decided once per process (the same
+/// input then gets the same factorization, run to run). Written by hand:
+/// neither CHOLMOD nor Eigen says which BLAS they call. POSIX `dlsym` /
+/// `dladdr` (glibc >= 2.34 has them in libc, older ones need `-ldl`);
+/// elsewhere false.
+inline bool optimized_blas_is_loaded() {
+#if defined(__unix__) || defined(__APPLE__)
+  static const bool optimized = [] {
+    void* dgemm = dlsym(RTLD_DEFAULT, "dgemm_");
+    Dl_info info;
+    if (!dgemm || !dladdr(dgemm, &info) || !info.dli_fname) return false;
+    void* blas = dlopen(info.dli_fname, RTLD_LAZY | RTLD_NOLOAD);
+    if (!blas) return false;
+    bool found = false;
+    for (const char* name : {"openblas_get_config", "mkl_get_version", "bli_info_get_version_str"})
+      found = found || dlsym(blas, name) != nullptr;
+    dlclose(blas);
+    return found;
+  }();
+  return optimized;
+#else
+  return false;
+#endif
+}
+
+} // namespace internal
+
+/// The solver `Automatic` (or an unavailable choice) stands for: with
+/// CHOLMOD, its supernodal factorization when the BLAS is an optimized one
+/// (`internal::optimized_blas_is_loaded()`), else its simplicial one. A
+/// `Sparse_spd_solver` built with `Automatic` then still factorizes
+/// systems of fewer than 100k rows simplicially (faster there). On the
+/// 640k-vertex cotan Laplacian of the scale benchmark, supernodal with
+/// OpenBLAS (one thread) factorizes 4.3 times faster than simplicial
+/// (benchmark/README.md, section "Linear solvers").
 inline Linear_solver resolve_linear_solver(Linear_solver s) {
 #ifdef CGAL_IP_HAVE_CHOLMOD
-  return s == Linear_solver::Automatic ? Linear_solver::Cholmod_simplicial : s;
+  if (s != Linear_solver::Automatic) return s;
+  return internal::optimized_blas_is_loaded() ? Linear_solver::Cholmod_supernodal
+                                              : Linear_solver::Cholmod_simplicial;
 #else
   (void)s;
   return Linear_solver::Eigen_simplicial_LDLT;
@@ -225,6 +272,7 @@ class Sparse_spd_solver {
     cholmod_common& c = m_cholmod.solver_traits().solver().cholmod();
     c.nmethods = 1;
     c.method[0].ordering = many_factorizations ? CHOLMOD_NESDIS : CHOLMOD_AMD;
+    m_automatic = s == Linear_solver::Automatic && m_kind == Linear_solver::Cholmod_supernodal;
     c.supernodal =
         m_kind == Linear_solver::Cholmod_supernodal ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
     c.print = 0; // a matrix that is not positive definite is reported by the return value
@@ -233,14 +281,19 @@ class Sparse_spd_solver {
 #endif
   }
 
-  /// The solver actually used.
+  /// The solver actually used (for `Automatic` with an optimized BLAS:
+  /// supernodal, or simplicial when the last analysis was of fewer than
+  /// 100k rows).
   Linear_solver kind() const {
-    return m_kind;
+    return m_automatic && m_simplicial_factor ? Linear_solver::Cholmod_simplicial : m_kind;
   }
 
   bool analyze_pattern(const Sparse_matrix& A) {
 #ifdef CGAL_IP_HAVE_CHOLMOD
-    if (is_cholmod()) return m_cholmod.analyze_pattern(A);
+    if (is_cholmod()) {
+      choose_factor(A);
+      return analyzed(m_cholmod.analyze_pattern(A));
+    }
 #endif
     return m_ldlt.analyze_pattern(A);
   }
@@ -253,9 +306,10 @@ class Sparse_spd_solver {
       cholmod_common& c = m_cholmod.solver_traits().solver().cholmod();
       const int kept = c.method[0].ordering;
       c.method[0].ordering = nested_dissection ? CHOLMOD_NESDIS : CHOLMOD_AMD;
+      choose_factor(A);
       const bool ok = m_cholmod.analyze_pattern(A);
       c.method[0].ordering = kept;
-      return ok;
+      return analyzed(ok);
     }
 #else
     (void)nested_dissection;
@@ -314,9 +368,11 @@ class Sparse_spd_solver {
   /// (empty, another size, or Eigen's LDLT) `analyze_pattern(A)`.
   bool analyze_pattern(const Sparse_matrix& A, std::vector<int> ordering) {
 #ifdef CGAL_IP_HAVE_CHOLMOD
-    if (is_cholmod() && static_cast<Eigen::Index>(ordering.size()) == A.rows())
-      return m_cholmod.analyze_pattern_by(
-          A, [&](auto& solver) { solver.analyze_with_permutation(A, ordering); });
+    if (is_cholmod() && static_cast<Eigen::Index>(ordering.size()) == A.rows()) {
+      choose_factor(A);
+      return analyzed(m_cholmod.analyze_pattern_by(
+          A, [&](auto& solver) { solver.analyze_with_permutation(A, ordering); }));
+    }
 #endif
     return analyze_pattern(A);
   }
@@ -325,8 +381,32 @@ class Sparse_spd_solver {
   bool is_cholmod() const {
     return m_kind != Linear_solver::Eigen_simplicial_LDLT;
   }
+#ifdef CGAL_IP_HAVE_CHOLMOD
+  // `Automatic` with an optimized BLAS: supernodal from
+  // `automatic_supernodal_rows` rows on, simplicial below. Measured with
+  // bench_cholmod_modes (CPU seconds, OpenBLAS on one thread): supernodal
+  // factorizes the 640k-row cotan Laplacian 4.3x faster, is even with
+  // simplicial on 52k-80k-row Newton matrices and 2.3x slower on a 10k-row
+  // Laplacian; parameterize() with flips for symmetric Dirichlet took 1.5-3.5x
+  // the CPU time with supernodal on 6k-10k-face meshes (benchmark/README.md,
+  // section "Linear solvers"). CHOLMOD's own switch (`CHOLMOD_AUTO`: 40
+  // flops per factor entry) picked supernodal on all of them.
+  static constexpr Eigen::Index automatic_supernodal_rows = 100000;
+  void choose_factor(const Sparse_matrix& A) {
+    if (!m_automatic) return;
+    m_cholmod.solver_traits().solver().cholmod().supernodal =
+        A.rows() >= automatic_supernodal_rows ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
+  }
+  // records which factor CHOLMOD chose (`kind()`); returns `ok`
+  bool analyzed(bool ok) {
+    m_simplicial_factor = !m_cholmod.solver_traits().solver().is_supernodal();
+    return ok;
+  }
+#endif
 
   Linear_solver m_kind;
+  bool m_automatic = false;         // CHOLMOD chooses supernodal or simplicial per analysis
+  bool m_simplicial_factor = false; // ... and the last one chose simplicial
   Sparse_spd_factorization<Eigen_LDLT_solver_traits> m_ldlt;
 #ifdef CGAL_IP_HAVE_CHOLMOD
   Sparse_spd_factorization<Cholmod_solver_traits> m_cholmod;
