@@ -199,30 +199,81 @@ class Projected_newton {
   // Factorizes H + mu diag(H), with a floor for rows whose diagonal
   // vanishes (mu raised 100-fold up to `max_retries` times while the
   // factorization fails), and solves for d = -(H + mu diag(H))⁻¹ g.
+  // (`regularize()` has set the diagonal for mu = `newton_regularization`.)
   bool factorize_and_solve(int max_retries) {
     Face_matrix_assembler<2>& H = hessian();
-    H.get_diagonal(m_diag);
-    const double diag_floor =
-        1e-6 * std::max(std::abs(H.trace()) / m_n2, std::numeric_limits<double>::min());
-    m_mu = m_options.newton_regularization;
-    H.set_regularized_diagonal(m_diag, m_mu, diag_floor);
     bool factored = solver().factorize(H.matrix());
     for (int retry = 0; retry < max_retries && !factored; ++retry) {
       m_mu = std::max(100 * m_mu, 1e-12);
-      H.set_regularized_diagonal(m_diag, m_mu, diag_floor);
+      H.set_regularized_diagonal(m_diag, m_mu, m_diag_floor);
       factored = solver().factorize(H.matrix());
     }
     return factored && solver().solve(-m_g, m_d);
   }
 
+  // Keeps the assembled diagonal in `m_diag` and sets H + mu diag(H) (with
+  // the floor) for mu = `newton_regularization`.
+  void regularize() {
+    Face_matrix_assembler<2>& H = hessian();
+    H.get_diagonal(m_diag);
+    m_diag_floor = 1e-6 * std::max(std::abs(H.trace()) / m_n2, std::numeric_limits<double>::min());
+    m_mu = m_options.newton_regularization;
+    H.set_regularized_diagonal(m_diag, m_mu, m_diag_floor);
+  }
+
+  // Conjugate gradients on (H + mu diag(H)) d = -g, preconditioned by the
+  // solver's factorization of an earlier Hessian of the same pattern: true
+  // when the relative residual reaches `reuse_tolerance` within
+  // `max_reuse_steps` (then `m_d` is the iterate, a descent direction since
+  // CG from 0 decreases the quadratic model). Written by hand because
+  // Eigen's ConjugateGradient wants a preconditioner type that owns its
+  // factorization, and this one belongs to the workspace.
+  bool solve_with_kept_factor() {
+    const Sparse_matrix& A = hessian().matrix();
+    const double g_norm = m_g.norm();
+    if (!(g_norm > 0)) return false;
+    Eigen::MatrixXd r = -m_g, z, p, Ap;
+    m_d.setZero(m_n2, 1);
+    if (!solver().solve(r, z)) return false;
+    p = z;
+    double rz = r.col(0).dot(z.col(0));
+    for (int k = 0; k < max_reuse_steps; ++k) {
+      Ap.noalias() = A * p;
+      const double pAp = p.col(0).dot(Ap.col(0));
+      if (!(pAp > 0)) return false;
+      const double alpha = rz / pAp;
+      m_d += alpha * p;
+      r -= alpha * Ap;
+      ++m_reuse_steps;
+      if (r.norm() <= reuse_tolerance * g_norm) return m_d.allFinite();
+      if (!solver().solve(r, z)) return false;
+      const double rz_next = r.col(0).dot(z.col(0));
+      p = z + (rz_next / rz) * p;
+      rz = rz_next;
+    }
+    return false;
+  }
+
   // The Newton direction `m_d` (and the gradient `m_g`); false if the
-  // factorization or the solve fails.
+  // factorization or the solve fails. With a factorization kept from an
+  // earlier iteration (projected Hessian only), conjugate gradients
+  // preconditioned by it first (`newton_reuse_factorization`).
   bool direction(bool project, int max_retries) {
     const double t0 = m_timer.seconds();
     assemble(project);
     const double t1 = m_timer.seconds();
     m_t_assemble += t1 - t0;
-    const bool ok = factorize_and_solve(max_retries);
+    regularize();
+    // (a factor older than the last iteration's rarely passes: refactorize)
+    bool ok = project && m_options.newton_reuse_factorization && solver().is_factorized() &&
+              m_factor_age < max_factor_age && solve_with_kept_factor();
+    if (ok) {
+      ++m_reused;
+      ++m_factor_age;
+    } else {
+      ok = factorize_and_solve(max_retries);
+      m_factor_age = 0;
+    }
     m_t_factor += m_timer.seconds() - t1;
     return ok;
   }
@@ -328,7 +379,8 @@ class Projected_newton {
       m_log << "  iteration " << m_r.iterations << ": energy " << m_E << ", step " << t
             << " (t_flip " << t_flip << "), decrement " << -gd << (exact ? ", exact Hessian" : "")
             << ", mu " << m_mu << ", " << m_timer.seconds() << " s (assembly " << m_t_assemble
-            << ", factorization " << m_t_factor << ", line search " << m_t_search << ")\n";
+            << ", factorization " << m_t_factor << ", line search " << m_t_search << "; "
+            << m_reused << " directions by " << m_reuse_steps << " CG steps on a kept factor)\n";
     if (decrease <= m_options.relative_energy_tolerance * std::max(std::abs(m_E), m_tiny)) {
       m_r.converged = true;
       return false;
@@ -363,11 +415,20 @@ class Projected_newton {
   double m_tiny = 0; // energy scale below which decreases are relative to it
   std::size_t m_n = 0;
   int m_n2 = 0;
-  Eigen::MatrixXd m_g, m_d; // gradient, direction
-  std::vector<double> m_diag;
+  Eigen::MatrixXd m_g, m_d;   // gradient, direction
+  std::vector<double> m_diag; // the assembled diagonal of H
+  double m_diag_floor = 0;
   UV_map m_trial, m_extra; // line search and extrapolation iterates
   double m_mu = 0;         // regularization of the last factorization
   double m_t_assemble = 0, m_t_factor = 0, m_t_search = 0; // seconds, for the verbose log
+  int m_reused = 0, m_reuse_steps = 0; // directions on a kept factor, their CG steps (log)
+  int m_factor_age = 0;                // directions solved on the kept factor since it was computed
+  // CG on a kept factor: accepted relative residual, steps before
+  // refactorizing, directions per factorization (measurements:
+  // benchmark/README.md, section "Newton: Hessian reuse")
+  static constexpr double reuse_tolerance = 1e-2;
+  static constexpr int max_reuse_steps = 8;
+  static constexpr int max_factor_age = 1;
 };
 } // namespace internal
 

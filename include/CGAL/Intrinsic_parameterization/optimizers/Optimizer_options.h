@@ -188,6 +188,17 @@ struct Optimizer_options {
   /// times the step (below `max_step_fraction` · t_flip) while the energy
   /// keeps decreasing.
   bool newton_extrapolation = true;
+  /// Projected Newton: reuse the factorization of the last iteration's
+  /// Hessian (same pattern) as the preconditioner of a few conjugate-gradient
+  /// steps on the current one, and refactorize only when they do not reach a
+  /// relative residual of 1e-2 within 8 steps (an inexact Newton direction,
+  /// still a descent direction; the line search is unchanged); at most one
+  /// direction per factorization is solved that way. Off by default: over
+  /// 11 corpus meshes of 6k-52k faces with flips it saved 10-30% of the CPU
+  /// time on 9, but ended 1e-5 to 3e-4 (relative) higher on 5 and took 27%
+  /// more iterations on optcuts_lucy_f24136 (benchmark/README.md, section
+  /// "Newton: Hessian reuse").
+  bool newton_reuse_factorization = false;
   /// Projected Newton / ARAP without an initial UV map: the Tutte start is
   /// scaled about the circle centre so that its UV area equals the surface
   /// area (SD and ARAP are not scale invariant).
@@ -269,6 +280,10 @@ struct Optimizer_options {
   }
   Optimizer_options& set_newton_extrapolation(bool b) {
     newton_extrapolation = b;
+    return *this;
+  }
+  Optimizer_options& set_newton_reuse_factorization(bool b) {
+    newton_reuse_factorization = b;
     return *this;
   }
   Optimizer_options& set_injective(bool b) {
