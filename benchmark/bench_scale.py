@@ -4,7 +4,9 @@
 faces), each through the command-line tool with every energy (flips, the
 defaults), pinned to one core. Per run: faces, wall seconds, the tool's
 parameterize time (positions + flips, from stats.json), outer and position
-iterations, peak resident memory (GNU time) and KB per face;
+iterations, peak resident memory and the process's CPU seconds (user +
+system, GNU time: what a loaded machine inflates least), KB per face and
+the 1-minute load average when the run ended;
 per energy the cost exponent fitted over the series (log time on log
 faces); and the yardstick, one CHOLMOD analysis + factorization + solve of
 the largest mesh's cotan Laplacian (bench_cholmod_yardstick) in the same
@@ -76,7 +78,7 @@ def run(cmd, timeout, cpu):
     """wall seconds, peak RSS in KB, exit code, stdout; None on timeout. The
     peak is GNU time's (%M) of the program itself: the rusage of a child
     forked from this (large) Python process would count the parent's pages."""
-    cmd = ["/usr/bin/time", "-f", "IP_MAXRSS_KB %M"] + cmd
+    cmd = ["/usr/bin/time", "-f", "IP_MAXRSS_KB %M %U %S"] + cmd
     if cpu is not None:
         cmd = ["taskset", "-c", str(cpu)] + cmd
     t = time.time()
@@ -85,11 +87,12 @@ def run(cmd, timeout, cpu):
                            universal_newlines=True, timeout=timeout)
     except subprocess.TimeoutExpired:
         return None
-    rss = 0
+    rss, cpu_s = 0, 0.0
     for line in p.stderr.splitlines():
         if line.startswith("IP_MAXRSS_KB "):
-            rss = int(line.split()[1])
-    return time.time() - t, rss, p.returncode, p.stdout
+            w = line.split()
+            rss, cpu_s = int(w[1]), float(w[2]) + float(w[3])
+    return time.time() - t, rss, p.returncode, p.stdout, cpu_s
 
 
 def main():
@@ -115,18 +118,19 @@ def main():
         meshes.append((len(F), path))
         if level < a.levels:
             V, F = midpoint_split(V, F)
-    print("| energy | faces | wall s | parameterize s | outer | position its | peak MB | KB/face | status |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| energy | faces | wall s | process CPU s | parameterize s | outer | position its "
+          "| peak MB | KB/face | load | status |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     series = {}
     for energy in a.energies.split(","):
         for faces, path in meshes:
             out = os.path.join(work, "out_%s_%d" % (energy, faces))
             r = run([a.tool, path, "--energy", energy, "--output", out, "--quiet"], a.timeout, cpu)
             if r is None:
-                print("| %s | %d | > %g | | | | | | timeout |" % (energy, faces, a.timeout))
+                print("| %s | %d | > %g | | | | | | | | timeout |" % (energy, faces, a.timeout))
                 sys.stdout.flush()
                 break
-            wall, rss_kb, code, _ = r
+            wall, rss_kb, code, _, cpu_s = r
             try:
                 with open(os.path.join(out, "stats.json")) as f:
                     st = json.load(f)
@@ -135,9 +139,10 @@ def main():
             sec = st.get("seconds", {})
             param = sec.get("parameterize", 0)
             its = st.get("iterations", {})
-            print("| %s | %d | %.2f | %.2f | %s | %s | %.0f | %.2f | %s |"
-                  % (energy, faces, wall, param, its.get("outer"), its.get("positions"),
-                     rss_kb / 1024.0, rss_kb / faces, st.get("status", "exit %d" % code)))
+            print("| %s | %d | %.2f | %.2f | %.2f | %s | %s | %.0f | %.2f | %.1f | %s |"
+                  % (energy, faces, wall, cpu_s, param, its.get("outer"), its.get("positions"),
+                     rss_kb / 1024.0, rss_kb / faces, os.getloadavg()[0],
+                     st.get("status", "exit %d" % code)))
             sys.stdout.flush()
             series.setdefault(energy, []).append((faces, param if param > 0 else wall))
     print()
