@@ -6,7 +6,8 @@
 // against the explicit choices (benchmark/README.md, "Linear solvers").
 //   bench_solver_choice --energy symmetric-dirichlet [--solvers automatic,cholmod_simplicial]
 //                       [--verbose] [--no-reuse] MESH...
-// (--no-reuse: Optimizer_options::newton_reuse_factorization off)
+// (Optimizer_options::newton_reuse_factorization is on here unless
+// --no-reuse is given; the library's default is off)
 #include "bench_common.h"
 #include <CGAL/Intrinsic_parameterization/IO/read_mesh.h>
 #include <CGAL/Intrinsic_parameterization/energies/ARAP_energy.h>

@@ -521,6 +521,18 @@ BOOST_AUTO_TEST_CASE(arap_acceleration_and_newton_solvers) {
   BOOST_TEST(std::abs(basic.energy - dflt.energy) <= 1e-6 * dflt.energy);
   BOOST_TEST_MESSAGE("optcuts_cat SD: " << dflt.iterations << " iterations, " << basic.iterations
                                         << " without exact Hessian and extrapolation");
+  // conjugate gradients on the last factorization (inexact directions): same minimum
+  a.clear();
+  const IP::Optimizer_result reuse = IP::minimize_symmetric_dirichlet(
+      tr, a, IP::Optimizer_options().set_newton_reuse_factorization(true));
+  BOOST_REQUIRE_MESSAGE(reuse.ok(), reuse.message);
+  BOOST_TEST(reuse.converged);
+  BOOST_TEST(reuse.inverted_triangles == 0u);
+  BOOST_TEST(IP::count_inverted_triangles(tr, a).not_positive() == 0u);
+  BOOST_TEST(is_monotone(reuse.energy_history));
+  BOOST_TEST(std::abs(reuse.energy - dflt.energy) <= 1e-6 * dflt.energy);
+  BOOST_TEST_MESSAGE("optcuts_cat SD: " << reuse.iterations
+                                        << " iterations with factorization reuse");
 }
 
 // ---------------------------------------------------------------------------
@@ -717,6 +729,40 @@ BOOST_AUTO_TEST_CASE(sparse_spd_solver_orderings) {
     Eigen::MatrixXd X;
     BOOST_REQUIRE(solver.solve(B, X));
     BOOST_TEST((A.matrix() * X - B).norm() < 1e-9 * B.norm(), "nested dissection " << nd);
+  }
+}
+
+// Linear_solver::Automatic: CHOLMOD supernodal with an optimized BLAS from
+// 100k rows on, simplicial below (and simplicial throughout without one);
+// either way the solve is right.
+BOOST_AUTO_TEST_CASE(automatic_solver_choice_by_size_and_blas) {
+  if (!IP::is_linear_solver_available(IP::Linear_solver::Cholmod_simplicial)) return;
+  const bool fast_blas = IP::internal::optimized_blas_is_loaded();
+  BOOST_TEST_MESSAGE("optimized BLAS loaded: " << fast_blas);
+  BOOST_TEST(IP::resolve_linear_solver(IP::Linear_solver::Automatic) ==
+             (fast_blas ? IP::Linear_solver::Cholmod_supernodal
+                        : IP::Linear_solver::Cholmod_simplicial));
+  for (int n : {1000, 120000}) {
+    BOOST_TEST_CONTEXT(n << " rows") {
+      std::vector<Eigen::Triplet<double>> t;
+      for (int i = 0; i < n; ++i) {
+        t.emplace_back(i, i, 2.5);
+        if (i > 0) t.emplace_back(i, i - 1, -1);
+        if (i + 1 < n) t.emplace_back(i, i + 1, -1);
+      }
+      IP::Sparse_matrix A(n, n);
+      A.setFromTriplets(t.begin(), t.end());
+      IP::Sparse_spd_solver solver(IP::Linear_solver::Automatic, true);
+      BOOST_REQUIRE(solver.analyze_pattern(A, false));
+      BOOST_TEST(solver.kind() == (fast_blas && n >= 100000
+                                       ? IP::Linear_solver::Cholmod_supernodal
+                                       : IP::Linear_solver::Cholmod_simplicial));
+      BOOST_REQUIRE(solver.factorize(A));
+      const Eigen::MatrixXd B = Eigen::MatrixXd::Ones(n, 1);
+      Eigen::MatrixXd X;
+      BOOST_REQUIRE(solver.solve(B, X));
+      BOOST_TEST((A * X - B).norm() < 1e-10 * B.norm());
+    }
   }
 }
 
