@@ -385,12 +385,13 @@ class Sparse_spd_solver {
   // `Automatic` with an optimized BLAS: supernodal from
   // `automatic_supernodal_rows` rows on, simplicial below. Measured with
   // bench_cholmod_modes (CPU seconds, OpenBLAS on one thread): supernodal
-  // factorizes the 640k-row cotan Laplacian 4.3x faster, is even with
-  // simplicial on 52k-80k-row Newton matrices and 2.3x slower on a 10k-row
-  // Laplacian; parameterize() with flips for symmetric Dirichlet took 1.5-3.5x
-  // the CPU time with supernodal on 6k-10k-face meshes (benchmark/README.md,
-  // section "Linear solvers"). CHOLMOD's own switch (`CHOLMOD_AUTO`: 40
-  // flops per factor entry) picked supernodal on all of them.
+  // factorizes the 640k-row cotan Laplacian 4.3x faster, 20-25% faster the
+  // 52k- and 80k-row Newton matrices (nested dissection) and 2.3x slower a
+  // 10k-row Laplacian; parameterize() with flips for symmetric Dirichlet took
+  // 1.5-3.5x the CPU time with supernodal on 6k-10k-face meshes, and the
+  // 52k-68k-row ones were faster on one mesh and slower on another
+  // (benchmark/README.md, section "Linear solvers"). CHOLMOD's own switch
+  // (`CHOLMOD_AUTO`: 40 flops per factor entry) picked supernodal on all.
   static constexpr Eigen::Index automatic_supernodal_rows = 100000;
   void choose_factor(const Sparse_matrix& A) {
     if (!m_automatic) return;
