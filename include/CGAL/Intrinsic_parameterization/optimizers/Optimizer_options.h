@@ -91,7 +91,10 @@ inline std::ostream& operator<<(std::ostream& os, Optimizer_status s) {
 /// The sparse symmetric positive definite solver used by the optimizers
 /// (see `Sparse_spd_solver`).
 enum class Linear_solver {
-  Automatic,             ///< `Cholmod_simplicial` with `CGAL_IP_HAVE_CHOLMOD`, else Eigen's LDLT
+  /// with `CGAL_IP_HAVE_CHOLMOD`: `Cholmod_supernodal` for systems of at
+  /// least 100k rows when an optimized BLAS is loaded, else
+  /// `Cholmod_simplicial` (see `resolve_linear_solver()`); without it Eigen's LDLT
+  Automatic,
   Eigen_simplicial_LDLT, ///< `Eigen::SimplicialLDLT` (AMD) through `CGAL::Eigen_solver_traits`
   Cholmod_simplicial,    ///< CHOLMOD's simplicial LDLᵀ (needs `CGAL_IP_HAVE_CHOLMOD`)
   /// CHOLMOD's supernodal LLᵀ (needs it; pays off with a fast BLAS). Note the
