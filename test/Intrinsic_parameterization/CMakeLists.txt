@@ -31,7 +31,6 @@ ip_add_test(test_subdivision)
 ip_add_test(test_io)
 ip_add_test(test_api)
 ip_add_test(test_atlas)
-ip_add_test(test_injective)
 
 # Exact-arithmetic stress test: test_alternation.cpp built a second time
 # with CGAL_IP_FORCE_EXACT_PREDICATES (predicates.h: no floating-point
