@@ -96,29 +96,40 @@ void evaluate(const Energy& energy, const Tr& tr, const IP::UV_map& uv, Run& r) 
   r.inverted = IP::count_inverted_triangles(tr, uv).not_positive();
 }
 
+// Runs `work()` once for `r`, timed (wall clock and process CPU); false,
+// with the message in `r.error`, if it throws.
+template <class Work>
+bool timed(Run& r, Work work) {
+  r.attempted = true;
+  const auto t0 = Clock::now();
+  const double c0 = cpu_now();
+  try {
+    work();
+  } catch (const std::exception& e) {
+    r.ok = false;
+    r.error = std::string("exception: ") + e.what();
+    return false;
+  }
+  r.seconds.push_back(seconds_since(t0));
+  r.cpu.push_back(cpu_now() - c0);
+  return true;
+}
+
 // Ours: build the intrinsic triangulation of the mesh and optimize the
 // positions from scratch (the build is timed too: CGAL's time includes its
 // own set-up). The result is evaluated on `tr_eval` (the same input triangulation).
 template <class Energy>
 void run_ours(const Energy& energy, const Mesh& mesh, const Tr& tr_eval, Run& r,
               bool injective = false) {
-  r.attempted = true;
   IP::UV_map uv;
   IP::Optimizer_result res;
-  const auto t0 = Clock::now();
-  const double c0 = cpu_now();
-  try {
-    const Tr tr(mesh);
-    IP::Optimizer_options opt;
-    opt.injective = injective;
-    res = IP::optimize_positions(energy, tr, uv, opt);
-  } catch (const std::exception& e) {
-    r.ok = false;
-    r.error = std::string("exception: ") + e.what();
+  IP::Optimizer_options opt;
+  opt.injective = injective;
+  if (!timed(r, [&] {
+        const Tr tr(mesh);
+        res = IP::optimize_positions(energy, tr, uv, opt);
+      }))
     return;
-  }
-  r.seconds.push_back(seconds_since(t0));
-  r.cpu.push_back(cpu_now() - c0);
   if (!res.ok()) {
     r.ok = false;
     r.error = std::string(IP::optimizer_status_message(res.status)) + ": " + res.message;
@@ -135,22 +146,14 @@ void run_ours(const Energy& energy, const Mesh& mesh, const Tr& tr_eval, Run& r,
 // is the result's (on the final intrinsic triangulation).
 template <class Energy>
 void run_flips(const Energy& energy, const Mesh& mesh, bool injective, Run& r) {
-  r.attempted = true;
   IP::Parameterization_result<> res;
   IP::Parameterization_options opt;
   opt.optimizer.injective = injective;
-  const auto t0 = Clock::now();
-  const double c0 = cpu_now();
-  try {
-    Tr tr(mesh);
-    res = IP::parameterize(tr, energy, IP::UV_map(), opt);
-  } catch (const std::exception& e) {
-    r.ok = false;
-    r.error = std::string("exception: ") + e.what();
+  if (!timed(r, [&] {
+        Tr tr(mesh);
+        res = IP::parameterize(tr, energy, IP::UV_map(), opt);
+      }))
     return;
-  }
-  r.seconds.push_back(seconds_since(t0));
-  r.cpu.push_back(cpu_now() - c0);
   r.ok = res.ok() && std::isfinite(res.energy);
   if (!r.ok) {
     r.error = res.ok() ? "non-finite energy"
@@ -168,23 +171,15 @@ void run_flips(const Energy& energy, const Mesh& mesh, bool injective, Run& r) {
 // then copy the uv property map into a UV_map by vertex index and evaluate.
 template <class Parameterizer, class Energy>
 void run_cgal(const Energy& energy, Mesh& mesh, UV_pmap uvpm, const Tr& tr_eval, Run& r) {
-  r.attempted = true;
   for (vertex_descriptor v : vertices(mesh))
     put(uvpm, v, K::Point_2(NaN, NaN));
   SMP::Error_code err = SMP::ERROR_WRONG_PARAMETER;
-  const auto t0 = Clock::now();
-  const double c0 = cpu_now();
-  try {
-    const halfedge_descriptor bhd = PMP::longest_border(mesh).first;
-    Parameterizer parameterizer;
-    err = SMP::parameterize(mesh, parameterizer, bhd, uvpm);
-  } catch (const std::exception& e) {
-    r.ok = false;
-    r.error = std::string("exception: ") + e.what();
+  if (!timed(r, [&] {
+        const halfedge_descriptor bhd = PMP::longest_border(mesh).first;
+        Parameterizer parameterizer;
+        err = SMP::parameterize(mesh, parameterizer, bhd, uvpm);
+      }))
     return;
-  }
-  r.seconds.push_back(seconds_since(t0));
-  r.cpu.push_back(cpu_now() - c0);
   if (err != SMP::OK) {
     r.ok = false;
     r.error =
