@@ -12,6 +12,7 @@
 // to see a threaded BLAS's effect). What Linear_solver::Automatic chooses is in linear_solver.h;
 // the figures behind it are in benchmark/README.md ("Linear solvers").
 #include "bench_common.h"
+#include "bench_laplacian.h"
 #include <CGAL/Intrinsic_parameterization/IO/read_mesh.h>
 #include <CGAL/Intrinsic_parameterization/energies/triangle_energy.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/linear_solver.h>
@@ -117,16 +118,7 @@ int main(int argc, char** argv) {
     if (!mesh.is_border(v)) dof[v.idx()] = free++;
   std::vector<Eigen::Triplet<double>> t1, t2;
   Eigen::MatrixXd B1 = Eigen::MatrixXd::Zero(free, 2);
-  for (auto f : mesh.faces()) {
-    const auto h = mesh.halfedge(f);
-    const std::size_t c[3] = {mesh.source(h).idx(), mesh.target(h).idx(),
-                              mesh.target(mesh.next(h)).idx()};
-    auto len = [&](std::size_t a, std::size_t b) {
-      return std::sqrt(CGAL::squared_distance(mesh.point(Mesh::Vertex_index(a)),
-                                              mesh.point(Mesh::Vertex_index(b))));
-    };
-    const IP::Rest_triangle rt(len(c[0], c[1]), len(c[1], c[2]), len(c[2], c[0]));
-    const Eigen::Matrix3d K = IP::internal::cotan_stiffness(rt);
+  bench::for_each_cotan_stiffness(mesh, [&](const std::size_t* c, const Eigen::Matrix3d& K) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
         const int a = dof[c[i]], b = dof[c[j]];
@@ -139,7 +131,7 @@ int main(int argc, char** argv) {
           for (int q = 0; q < 2; ++q)
             t2.emplace_back(2 * A + p, 2 * Bv + q, (p == q ? 1.0 : 0.1) * K(i, j));
       }
-  }
+  });
   B1.col(1) = B1.col(0);
   IP::Sparse_matrix L(free, free);
   L.setFromTriplets(t1.begin(), t1.end());

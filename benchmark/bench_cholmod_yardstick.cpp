@@ -5,6 +5,7 @@
 // package's own solver wrapper (Sparse_spd_solver, so the settings are the
 // optimizers'), for each CHOLMOD mode it has. Prints one JSON line per mode.
 #include "bench_common.h"
+#include "bench_laplacian.h"
 #include <CGAL/Intrinsic_parameterization/IO/read_mesh.h>
 #include <CGAL/Intrinsic_parameterization/energies/triangle_energy.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/linear_solver.h>
@@ -41,23 +42,14 @@ int main(int argc, char** argv) {
     if (!mesh.is_border(v)) dof[v.idx()] = free++;
   std::vector<Eigen::Triplet<double>> t;
   Eigen::MatrixXd B = Eigen::MatrixXd::Zero(free, 2);
-  for (auto f : mesh.faces()) {
-    const auto h = mesh.halfedge(f);
-    const std::size_t c[3] = {mesh.source(h).idx(), mesh.target(h).idx(),
-                              mesh.target(mesh.next(h)).idx()};
-    auto len = [&](std::size_t a, std::size_t b) {
-      return std::sqrt(CGAL::squared_distance(mesh.point(Mesh::Vertex_index(a)),
-                                              mesh.point(Mesh::Vertex_index(b))));
-    };
-    const IP::Rest_triangle rt(len(c[0], c[1]), len(c[1], c[2]), len(c[2], c[0]));
-    const Eigen::Matrix3d K = IP::internal::cotan_stiffness(rt);
+  bench::for_each_cotan_stiffness(mesh, [&](const std::size_t* c, const Eigen::Matrix3d& K) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
         const int a = dof[c[i]], b = dof[c[j]];
         if (a >= 0 && b >= 0) t.emplace_back(a, b, K(i, j));
         if (a >= 0 && b < 0) B(a, 0) -= K(i, j); // boundary at (1, 0): any right-hand side
       }
-  }
+  });
   B.col(1) = B.col(0);
   IP::Sparse_matrix A(free, free);
   A.setFromTriplets(t.begin(), t.end());
@@ -82,8 +74,8 @@ int main(int argc, char** argv) {
     std::printf("{\"solver\": \"%s\", \"faces\": %zu, \"unknowns\": %d, \"ok\": %s, "
                 "\"seconds_analyze\": %.4f, \"seconds_factorize\": %.4f, \"seconds_solve\": %.4f, "
                 "\"seconds_total\": %.4f}\n",
-                name, std::size_t(mesh.number_of_faces()), free, solved ? "true" : "false", s_analyze,
-                s_factor, s_solve, s_analyze + s_factor + s_solve);
+                name, std::size_t(mesh.number_of_faces()), free, solved ? "true" : "false",
+                s_analyze, s_factor, s_solve, s_analyze + s_factor + s_solve);
     std::fflush(stdout);
   }
   return 0;
