@@ -38,6 +38,7 @@
 #include <CGAL/Intrinsic_parameterization/energies/ARAP_barrier_energy.h>
 #include <CGAL/Intrinsic_parameterization/energies/ARAP_energy.h>
 #include <CGAL/Intrinsic_parameterization/energies/triangle_energy.h>
+#include <CGAL/Intrinsic_parameterization/internal/group_by_key.h>
 #include <CGAL/Intrinsic_parameterization/internal/parallel.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Conformal_optimizer.h>
 #include <CGAL/Intrinsic_parameterization/optimizers/Newton_optimizer.h>
@@ -163,18 +164,15 @@ class ARAP_local_global {
         return fail(m_r, Optimizer_status::UNCONSTRAINED_VERTEX,
                     "vertex " + std::to_string(m_free_vertex[i]));
     // the corners (3 · face + k) around each vertex in face order, for the
-    // local step's sums (a counting sort)
-    m_corner_start.assign(n + 1, 0);
-    for (const Face_data& f : m_faces)
-      for (int k = 0; k < 3; ++k)
-        ++m_corner_start[f.v[k] + 1];
-    for (std::size_t v = 0; v < n; ++v)
-      m_corner_start[v + 1] += m_corner_start[v];
-    m_corners.resize(3 * m_faces.size());
-    std::vector<int> cursor(m_corner_start.begin(), m_corner_start.end() - 1);
-    for (std::size_t fi = 0; fi < m_faces.size(); ++fi)
-      for (int k = 0; k < 3; ++k)
-        m_corners[cursor[m_faces[fi].v[k]]++] = static_cast<int>(3 * fi + k);
+    // local step's sums
+    m_corner_start = group_by_key(
+        n,
+        [&](auto&& emit) {
+          for (std::size_t fi = 0; fi < m_faces.size(); ++fi)
+            for (int k = 0; k < 3; ++k)
+              emit(m_faces[fi].v[k], static_cast<int>(3 * fi + k));
+        },
+        m_corners);
     m_C.resize(m_faces.size());
     return true;
   }
@@ -223,7 +221,7 @@ class ARAP_local_global {
     parallel_for_each_index(static_cast<std::size_t>(m_nf), [&](std::size_t i) {
       const std::size_t v = m_free_vertex[i];
       Eigen::Matrix<double, 1, 2> row = m_rhs_pin.row(static_cast<Eigen::Index>(i));
-      for (int cc = m_corner_start[v]; cc < m_corner_start[v + 1]; ++cc) {
+      for (std::size_t cc = m_corner_start[v]; cc < m_corner_start[v + 1]; ++cc) {
         const std::size_t fi = static_cast<std::size_t>(m_corners[cc] / 3);
         if (!m_faces[fi].rest.is_degenerate()) row += m_C[fi].row(m_corners[cc] % 3);
       }
@@ -397,7 +395,8 @@ class ARAP_local_global {
   int m_nf = 0;
   std::vector<Eigen::Matrix<double, 3, 2>> m_B;
   std::vector<Eigen::Matrix3d> m_K;
-  std::vector<int> m_corner_start, m_corners;   // corners around each vertex
+  std::vector<std::size_t> m_corner_start; // corners around each vertex: m_corners[start[v]..]
+  std::vector<int> m_corners;
   std::vector<Eigen::Matrix<double, 3, 2>> m_C; // the local step's rhs terms per face
   Eigen::MatrixXd m_rhs_pin, m_rhs, m_G;
   Sparse_spd_solver* m_solver = nullptr;
